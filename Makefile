@@ -1,0 +1,52 @@
+# Thin wrapper around CMake: the README's two commands.
+#   make demo   install what is missing, build, run the demo case into out/demo/
+#   make test   install what is missing, build, run every test through ctest
+# Other targets: deps, build, bench, asan-test, clean.
+
+BUILD   ?= build/release
+PRESET  ?= release
+JOBS    ?= $(shell nproc)
+BIN      = $(BUILD)/bin
+
+# Debian packages the build and the tools need (CMake find modules/configs).
+DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
+  libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
+  libbenchmark-dev gnuplot-nox ffmpeg
+
+.PHONY: all deps configure build demo test bench asan-test clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null || exit 1; \
+	  else \
+	    echo "missing packages; run as root:  apt-get install -y$$missing"; exit 1; \
+	  fi; \
+	fi
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@bash cases/demo/run.sh $(BIN) out/demo
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+bench: build
+	@bash tests/bench/run.sh $(BUILD)/bench
+
+asan-test:
+	@$(MAKE) --no-print-directory test BUILD=build/asan PRESET=asan
+
+clean:
+	rm -rf build out

@@ -1,0 +1,12 @@
+# Each app is apps/<name>/*.cpp: argument parsing and library calls only.
+foreach(app icemesh icesim icefl icerender)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/*.cpp)
+  if(srcs)
+    add_executable(${app} ${srcs})
+    target_link_libraries(${app} PRIVATE ice CLI11::CLI11)
+    if(app STREQUAL "icerender")
+      target_link_libraries(${app} PRIVATE icerender_lib)
+    endif()
+    set_target_properties(${app} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  endif()
+endforeach()

@@ -1,0 +1,42 @@
+# libice is built from one static library per module so that a change in one
+# module recompiles only that module (and CGAL stays inside ice_mesh).
+# Sources are globbed: adding a file to a module needs no CMake edit.
+
+function(ice_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(ice_${name} STATIC ${srcs})
+    target_include_directories(ice_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(ice_${name} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${M_DEPS})
+  else()  # a module not written yet: headers only
+    add_library(ice_${name} INTERFACE)
+    target_include_directories(ice_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(ice_${name} INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX ${M_DEPS})
+  endif()
+endfunction()
+
+ice_module(util     DEPS hdf5::hdf5)
+ice_module(geometry)
+ice_module(mesh     DEPS ice_geometry ice_util CGAL::CGAL)
+ice_module(model    DEPS ice_geometry ice_mesh)
+ice_module(collide  DEPS ice_model)
+ice_module(physics  DEPS ice_model ice_collide)
+ice_module(io       DEPS ice_physics nlohmann_json::nlohmann_json hdf5::hdf5)
+ice_module(analysis DEPS ice_io)
+
+# step.cpp, the time step driver, sits on top of the stage modules.
+file(GLOB top_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(top_srcs)
+  add_library(ice_step STATIC ${top_srcs})
+  target_include_directories(ice_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(ice_step PUBLIC ice_physics ice_collide)
+else()
+  add_library(ice_step INTERFACE)
+endif()
+
+add_library(ice INTERFACE)
+target_link_libraries(ice INTERFACE ice_util ice_geometry ice_mesh ice_model ice_collide ice_physics ice_step ice_io ice_analysis)
+add_library(ice::ice ALIAS ice)

@@ -1,0 +1,81 @@
+// Convex polyhedra: construction, validation, exact mass properties,
+// half-space clipping and the intersection of two polyhedra used by the
+// volume-based contact (PHYSICS.md section 5) and by buoyancy (section 6).
+#pragma once
+#include <span>
+#include <vector>
+
+#include "ice/types.hpp"
+
+namespace ice {
+
+// The half-space n.x <= offset, with n a unit outward normal.
+struct Plane {
+  Vec3 normal = Vec3::UnitZ();
+  double offset = 0.0;
+  double signed_distance(const Vec3& p) const { return normal.dot(p) - offset; }
+};
+
+struct ConvexPolyhedron {
+  std::vector<Vec3> vertices;
+  std::vector<std::vector<int>> faces;  // vertex loops, counter-clockwise seen from outside
+  std::vector<Plane> planes;            // one per face, outward unit normal
+
+  // Convex hull of a point set; throws ice::Error when degenerate (fewer than
+  // four non-coplanar points).
+  static ConvexPolyhedron from_points(std::span<const Vec3> points);
+  // Plan polygon (convex, counter-clockwise, seen from +z) extruded from
+  // z_bottom to z_top. Throws ice::Error if not convex, not CCW or degenerate.
+  static ConvexPolyhedron prism(std::span<const Vec2> plan, double z_bottom, double z_top);
+  static ConvexPolyhedron box(const Vec3& lo, const Vec3& hi);
+
+  // x -> R x + t, applied to vertices and planes.
+  ConvexPolyhedron transformed(const Mat3& R, const Vec3& t) const;
+
+  // Throws ice::Error naming the first problem: empty, non-planar face,
+  // non-convex (a vertex outside a face plane by more than tol), wrong
+  // orientation, zero volume.
+  void validate(double tol = 1e-9) const;
+};
+
+// Mass properties for uniform unit density: multiply volume and inertia by
+// the density. Inertia is about the centroid, in the polyhedron's axes.
+struct MassProperties {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+MassProperties mass_properties(const ConvexPolyhedron& p);
+
+// The part of p inside the half-space (signed_distance <= 0). Empty
+// polyhedron (no vertices) when p lies wholly outside.
+ConvexPolyhedron clip(const ConvexPolyhedron& p, const Plane& h);
+
+// Volume, centroid and cut-face area of the part of p inside the half-space,
+// without building the clipped polyhedron (fast path used for buoyancy).
+struct ClippedVolume {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  double cut_area = 0.0;  // area of the section of p by the plane (waterplane area)
+};
+ClippedVolume clipped_volume(const ConvexPolyhedron& p, const Plane& h);
+
+// The overlap polyhedron of two convex polyhedra, reduced to what the
+// contact model needs.
+//  volume        V = |A n B|
+//  centroid      centroid of A n B (force application point)
+//  area_vector_a S_A = sum over faces of A n B lying on A's surface of
+//                area x A's outward normal. S_A = -S_B, and S_A = -dV/dt_B
+//                (t_B a translation of B), so n = S_A/|S_A| points from A
+//                into B and a repulsive force on B acts along +n.
+//  area          |S_A|, the contact area.
+struct Overlap {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  Vec3 area_vector_a = Vec3::Zero();
+  double area = 0.0;
+  bool empty() const { return volume <= 0.0; }
+};
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
+
+}  // namespace ice

@@ -1,0 +1,124 @@
+// The Model: everything about a simulation that does not change during a run
+// (shapes, masses, beams, materials, scene, switches). Built once from a case
+// and a mesh, then passed as const to every stage (MuJoCo's mjModel).
+//
+// Conventions: every body's shape is stored in its body frame, with the
+// centroid at the origin and the axes equal to the world axes at t = 0, so
+// every body starts with the identity orientation. Ice elements come first
+// (body i = mesh cell i), then ice cover blocks, then structure parts.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ice/geometry.hpp"
+#include "ice/mesh.hpp"
+#include "ice/types.hpp"
+
+namespace ice {
+
+enum class BodyKind : std::uint8_t { dynamic = 0, driven = 1, fixed = 2 };
+enum class BodyRole : std::uint8_t { ice = 0, ice_cover = 1, structure = 2 };
+
+// Beam (lattice) material, PHYSICS.md sections 3-4.
+struct BeamMaterial {
+  double youngs_modulus = 70e6;    // E [Pa]
+  double poisson_ratio = 0.3;      // nu [-]
+  double damping_ratio = 0.75;     // zeta, of each beam's axial mode with the pair's reduced mass [-]
+  double tensile_strength = 40e3;  // sigma_t [Pa]
+  double shear_strength = 40e3;    // tau_s [Pa]
+  double fracture_energy = 18.0;   // G_f [J/m^2]
+  bool calibrate = false;          // scale beam moduli so the lattice's plate stiffness matches E, nu
+};
+
+// Contact, PHYSICS.md section 5. Zero means "derive from the material" by
+// the documented rule (docs/theory.md): k_n = E / contact_length, etc.
+struct ContactParams {
+  double normal_stiffness = 0.0;      // k_n [N/m^3]; 0: E / contact_length
+  double contact_length = 0.0;        // h_c [m]; 0: ice thickness
+  double damping_ratio = 0.75;        // of the pair's critical damping [-]
+  double plastic_limit = 40e3;        // sigma_p [Pa]
+  double tangential_stiffness = 0.0;  // k_t [N/m]; 0: derived (docs/theory.md)
+  double friction_ice_ice = 0.34;     // mu [-]
+  double friction_ice_structure = 0.07;
+  double skin = 0.0;                  // Verlet skin [m]; 0: derived from element size
+};
+
+struct WaterParams {
+  bool enabled = true;
+  double density = 1000.0;         // rho_w [kg/m^3]
+  double drag_coefficient = 1.0;   // C_d [-]
+  double surface_z = 0.0;          // [m]
+};
+
+// Stages a scene does not have are switched off and cost nothing.
+struct Switches {
+  bool gravity = true;
+  bool water = true;
+  bool contact = true;
+  bool fracture = true;
+};
+
+struct Beam {
+  std::int32_t a = -1, b = -1;   // bodies, a < b
+  BeamSection section;
+  Mat3 frame = Mat3::Identity(); // initial beam frame (columns: axis a->b, in-plane normal, out-of-plane normal), world = body axes at t = 0
+  // Derived by finalize(): effective moduli (calibrated or not) and damping.
+  double youngs_modulus = 0.0, shear_modulus = 0.0;
+  double damping_coefficient = 0.0;  // axial viscous coefficient c [N s/m]
+};
+
+enum class StructureType : std::uint8_t { inclined_plane = 0, wall = 1, cone = 2, ice_cover = 3 };
+
+struct Structure {
+  std::string name;
+  StructureType type = StructureType::inclined_plane;
+  std::vector<std::int32_t> bodies;  // fixed bodies that make it up
+  double width = 0.0;                // for line loads F / width [m]
+};
+
+struct Model {
+  // Bodies (structure of arrays; index = body id).
+  std::vector<ConvexPolyhedron> shape;   // body frame, centroid at origin
+  std::vector<double> mass;              // [kg]; 0 for fixed bodies
+  std::vector<double> inv_mass;          // [1/kg]; 0 for driven and fixed
+  std::vector<Mat3> inertia;             // body frame, about the centroid [kg m^2]
+  std::vector<Mat3> inv_inertia;         // 0 for driven and fixed
+  std::vector<double> volume;            // [m^3]
+  std::vector<double> radius;            // bounding sphere about the centroid [m]
+  std::vector<Vec3> initial_position;    // centroid at t = 0 [m]
+  std::vector<BodyKind> kind;
+  std::vector<BodyRole> role;
+  std::vector<std::int32_t> structure_of;  // index into structures, or -1
+
+  std::vector<Beam> beams;
+  std::vector<Structure> structures;
+
+  // Beam adjacency per body (CSR): beams of body i are
+  // body_beams[body_beam_start[i] .. body_beam_start[i+1]).
+  std::vector<std::int32_t> body_beam_start, body_beams;
+
+  double ice_density = 930.0;          // rho_i [kg/m^3]
+  double ice_thickness = 0.045;        // h [m]
+  double gravity = 9.81;               // g [m/s^2], acting in -z
+  Vec3 drive_velocity = Vec3::Zero();  // velocity of driven bodies [m/s]
+  double dt = 0.0;                     // time step [s]
+  BeamMaterial beam_material;
+  ContactParams contact;
+  WaterParams water;
+  Switches switches;
+
+  int body_count() const { return static_cast<int>(mass.size()); }
+  int beam_count() const { return static_cast<int>(beams.size()); }
+};
+
+// Model assembly. add_body takes a shape in world coordinates at t = 0,
+// computes its exact mass properties and stores it re-centred.
+int add_body(Model& m, const ConvexPolyhedron& world_shape, double density, BodyKind kind, BodyRole role);
+int add_beam(Model& m, int a, int b, const BeamSection& section);
+// Derived data: adjacency, beam moduli (calibration), damping coefficients,
+// contact parameters from the material. Call once after the last add_*.
+void finalize(Model& m);
+
+}  // namespace ice

@@ -1,0 +1,43 @@
+# Tests mirror the source tree: tests/unit/<module>/*.cpp is one Catch2
+# executable per module; tests/verification/*.cpp are analytic simulations;
+# tests/regression/*.cpp whole-tool runs. Each TEST_CASE is one ctest test.
+include(Catch)
+
+add_library(ice_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+target_link_libraries(ice_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(ice_test_main PUBLIC
+  ICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ICE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+function(ice_test_dir dir name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(srcs)
+    add_executable(${name} ${srcs})
+    target_link_libraries(${name} PRIVATE ice_test_main ice icerender_lib ${ARGN})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+
+file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(d ${unit_dirs})
+  if(IS_DIRECTORY ${d})
+    get_filename_component(m ${d} NAME)
+    ice_test_dir(${d} test_${m} CGAL::CGAL)
+  endif()
+endforeach()
+ice_test_dir(${CMAKE_CURRENT_SOURCE_DIR}/verification test_verification)
+ice_test_dir(${CMAKE_CURRENT_SOURCE_DIR}/regression test_regression)
+
+if(ICE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+    foreach(b ${bench_srcs})
+      get_filename_component(n ${b} NAME_WE)
+      add_executable(${n} ${b})
+      target_link_libraries(${n} PRIVATE ice icerender_lib benchmark::benchmark)
+      target_include_directories(${n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      set_target_properties(${n} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+    endforeach()
+  endif()
+endif()
