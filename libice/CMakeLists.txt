@@ -3,13 +3,13 @@
 # Sources are globbed: adding a file to a module needs no CMake edit.
 
 function(ice_module name)
-  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(M "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     add_library(ice_${name} STATIC ${srcs})
     target_include_directories(ice_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-    target_link_libraries(ice_${name} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${M_DEPS})
+    target_link_libraries(ice_${name} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   else()  # a module not written yet: headers only
     add_library(ice_${name} INTERFACE)
     target_include_directories(ice_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -19,7 +19,8 @@ endfunction()
 
 ice_module(util     DEPS hdf5::hdf5)
 ice_module(geometry)
-ice_module(mesh     DEPS ice_geometry ice_util CGAL::CGAL)
+# CGAL stays private: its -frounding-math must not reach the solver's hot loops.
+ice_module(mesh     DEPS ice_geometry ice_util PRIVATE_DEPS CGAL::CGAL)
 ice_module(model    DEPS ice_geometry ice_mesh)
 ice_module(collide  DEPS ice_model)
 ice_module(physics  DEPS ice_model ice_collide)

@@ -1,5 +1,9 @@
 file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(icerender_lib STATIC ${srcs})
-target_include_directories(icerender_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(icerender_lib PUBLIC ice PkgConfig::OSMESA PNG::PNG)
+if(srcs)
+  add_library(icerender_lib STATIC ${srcs})
+  target_include_directories(icerender_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(icerender_lib PUBLIC ice PkgConfig::OSMESA PNG::PNG)
+else()  # not written yet
+  add_library(icerender_lib INTERFACE)
+endif()
