@@ -176,6 +176,7 @@ std::string File::read_string(const std::string& path) const {
   Handle ds(check_id(H5Dopen2(id(), path.c_str(), H5P_DEFAULT), "cannot open dataset '" + path + "'"));
   Handle type(H5Tcopy(H5T_C_S1));
   H5Tset_size(type.id(), H5T_VARIABLE);
+  H5Tset_cset(type.id(), H5T_CSET_UTF8);  // as written; HDF5 does not convert between character sets
   char* p = nullptr;
   check(H5Dread(ds.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "cannot read '" + path + "'");
   std::string s = p ? p : "";
