@@ -1,8 +1,13 @@
 // The contact stages (PHYSICS.md section 5), called by step() in order:
 //   stage_broadphase -> stage_contact -> ... -> stage_gather calls gather_contacts.
-// Implemented in src/collide (broad phase, pair bookkeeping) and
+// Implemented in src/collide (broad phase, pair bookkeeping, parameters) and
 // src/physics/contact.cpp (forces). Switched off by Switches::contact.
+// docs/theory.md ("Contact") states the force law and every derived default.
 #pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ice/geometry.hpp"
 #include "ice/model.hpp"
 #include "ice/state.hpp"
 
@@ -22,5 +27,91 @@ void stage_contact(const Model& m, State& s, Workspace& w);
 void gather_contacts(const Model& m, const State& s, Workspace& w);
 // Largest stable time step of the contact springs [s] (no safety factor).
 double contact_time_step_limit(const Model& m);
+
+// ContactParams with every 0 ("derive") replaced by its documented rule:
+//   k_n = E / h_c, h_c = ice thickness;  k_t = k_n h_c^2 * 2(1-nu)/(2-nu);
+//   skin = 0.2 x mean bounding radius of the ice bodies.
+// E and nu are the beam material's. normal_damping > 0 overrides the
+// damping ratio with a fixed c_n [N s/m^3].
+struct ContactCoefficients {
+  double normal_stiffness = 0.0;      // k_n [N/m^3]
+  double contact_length = 0.0;        // h_c [m]
+  double damping_ratio = 0.0;         // zeta [-]
+  double normal_damping = 0.0;        // c_n [N s/m^3]; 0: from zeta per pair
+  double plastic_limit = 0.0;         // sigma_p [Pa]
+  double tangential_stiffness = 0.0;  // k_t [N/m]
+  double friction_ice_ice = 0.0;      // mu, also ice - ice cover
+  double friction_ice_structure = 0.0;
+  double skin = 0.0;                  // [m]
+};
+ContactCoefficients contact_coefficients(const Model& m);
+
+// Friction coefficient of a body pair: ice_structure when either body is a
+// structure, otherwise ice_ice (ice - ice and ice - ice cover).
+double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b);
+
+// One pair's force law, separated from the bookkeeping so it can be tested
+// on its own. Inputs: the overlap of A and B (n = S_A/|S_A| points from A
+// into B), the relative velocity of B's material with respect to A's at the
+// overlap centroid, the pair's reduced mass, the friction coefficient, the
+// time step and the pair's history (updated in place).
+struct PairForce {
+  Vec3 force_b = Vec3::Zero();  // on B at the overlap centroid; A gets -force_b
+  double normal = 0.0;          // f_n >= 0 [N]
+  double elastic = 0.0;         // k_n (V - V_p) [N]
+  Vec3 normal_dir = Vec3::Zero();
+  // Energy this step [J]: dissipated by the viscous part, by crushing and by
+  // friction slip; stored is the pair's current elastic energy (normal +
+  // tangential spring).
+  double damping = 0.0, plastic = 0.0, friction = 0.0, stored = 0.0;
+  bool in_contact = false;      // keep the pair's history (V > 0)
+};
+PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
+                     double reduced_mass, double friction, double dt, ContactPair& history);
+
+// Broad-phase candidate: a body pair (a < b) whose skin-inflated AABBs
+// overlapped at the last rebuild. beam is the beam joining them or -1;
+// while that beam is not broken the pair does not contact.
+struct ContactCandidate {
+  std::int32_t a = -1, b = -1;
+  std::int32_t beam = -1;
+};
+
+// Per candidate, written by stage_contact, read by gather_contacts.
+struct ContactSlot {
+  Vec3 force_b = Vec3::Zero();   // force on b [N]; a gets -force_b
+  Vec3 torque_a = Vec3::Zero();  // about a's centroid [N m]
+  Vec3 torque_b = Vec3::Zero();
+  Vec3 point = Vec3::Zero();     // overlap centroid [m]
+  PairForce result;
+  ContactPair history;
+  std::uint8_t active = 0;       // touching this step (force may still be 0)
+};
+
+// Contact scratch data, a member of Workspace (not part of a checkpoint:
+// everything here is rebuilt from the State, and the cached separating
+// planes only reject pairs that are certainly apart, so results do not
+// depend on it).
+struct ContactWorkspace {
+  bool built = false;
+  int body_count = 0;
+  ContactCoefficients coeff;
+  std::vector<Vec3> rebuild_position;     // body positions at the last rebuild
+  std::vector<Quat> rebuild_orientation;
+  std::vector<ContactCandidate> candidates;  // sorted by (a, b)
+  std::vector<Plane> separating_plane;       // per candidate, world frame
+  std::vector<std::uint8_t> has_plane;       // per candidate
+  std::vector<ContactSlot> slot;             // per candidate
+  std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
+  std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
+  std::vector<std::uint8_t> in_candidate;    // per body
+  // Counters (diagnostics and benchmarks).
+  std::int64_t rebuilds = 0;
+  std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
+};
+
+// Force a broad-phase rebuild at the next stage_broadphase (after a restart
+// or an external change of positions).
+void invalidate_broadphase(ContactWorkspace& cw);
 
 }  // namespace ice

@@ -38,6 +38,7 @@ struct ContactParams {
   double normal_stiffness = 0.0;      // k_n [N/m^3]; 0: E / contact_length
   double contact_length = 0.0;        // h_c [m]; 0: ice thickness
   double damping_ratio = 0.75;        // of the pair's critical damping [-]
+  double normal_damping = 0.0;        // c_n [N s/m^3]; 0: from damping_ratio per pair (docs/theory.md)
   double plastic_limit = 40e3;        // sigma_p [Pa]
   double tangential_stiffness = 0.0;  // k_t [N/m]; 0: derived (docs/theory.md)
   double friction_ice_ice = 0.34;     // mu [-]

@@ -21,6 +21,8 @@ struct ContactPair {
   Vec3 tangential_spring = Vec3::Zero();  // elastic tangential displacement x k_t [N]
   double plastic_volume = 0.0;            // V_p [m^3]
   double previous_volume = 0.0;           // V at the previous step (for dV/dt) [m^3]
+  double previous_area = 0.0;             // contact area |S| at the previous step [m^2]
+  double elastic_energy = 0.0;            // stored normal elastic energy of the pair [J]
   bool touching = false;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ice/contact.hpp"
 #include "ice/model.hpp"
 #include "ice/state.hpp"
 
@@ -25,6 +26,7 @@ struct Workspace {
   std::vector<std::array<Vec3, 4>> beam_slot; // per beam: force/torque on a, force/torque on b
   std::array<double, stage_count> stage_seconds{};  // wall time per stage (accumulated)
   bool profile = false;                       // time the stages
+  ContactWorkspace contact;                   // broad phase, pair slots (src/collide, physics/contact.cpp)
   void resize(const Model& m);
 };
 
