@@ -240,6 +240,30 @@ void Appender<T>::append(const T* data, hsize_t rows) {
   rows_ += rows;
 }
 
+template <class T>
+Appender<T> Appender<T>::open(File& f, const std::string& path) {
+  if (!f.exists(path)) throw Error("'" + f.path() + "' has no dataset '" + path + "'");
+  Appender<T> a;
+  a.ds_ = Handle(check_id(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), "cannot open dataset '" + path + "'"));
+  Handle space(H5Dget_space(a.ds_.id()));
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank < 1) throw Error("dataset '" + path + "' in '" + f.path() + "' is not growable");
+  std::vector<hsize_t> dims(static_cast<size_t>(rank)), maxdims(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), maxdims.data());
+  if (maxdims[0] != H5S_UNLIMITED) throw Error("dataset '" + path + "' in '" + f.path() + "' is not growable");
+  a.rows_ = dims[0];
+  a.row_.assign(dims.begin() + 1, dims.end());
+  return a;
+}
+
+template <class T>
+void Appender<T>::resize(hsize_t rows) {
+  std::vector<hsize_t> dims{rows};
+  for (hsize_t r : row_) dims.push_back(r);
+  check(H5Dset_extent(ds_.id(), dims.data()), "cannot resize dataset");
+  rows_ = rows;
+}
+
 #define ICE_H5_INSTANTIATE(T)                                                                   \
   template void File::write<T>(const std::string&, const std::vector<T>&, std::vector<hsize_t>); \
   template std::vector<T> File::read<T>(const std::string&, std::vector<hsize_t>*) const;        \

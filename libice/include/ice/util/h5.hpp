@@ -67,6 +67,11 @@ class Appender {
   Appender(File& f, const std::string& path, std::vector<hsize_t> row, hsize_t chunk_rows = 256, int deflate = 4);
   void append(const T* row_data, hsize_t rows = 1);  // rows x prod(row) values
   hsize_t rows() const { return rows_; }
+  // An existing growable dataset (written by an Appender), to append to
+  // after a restart; throws ice::Error if absent or not growable.
+  static Appender open(File& f, const std::string& path);
+  // Cut (or extend) the dataset to `rows` rows.
+  void resize(hsize_t rows);
 
  private:
   Handle ds_;
