@@ -1,5 +1,8 @@
 // The contact stages (PHYSICS.md section 5), called by step() in order:
-//   stage_broadphase -> stage_contact -> ... -> stage_gather calls gather_contacts.
+//   broad_phase (Stage stage_broadphase) -> contact_forces (stage_contact)
+//   -> ... -> stage_gather calls gather_contacts.
+// (The functions are not named stage_broadphase / stage_contact because the
+// Stage enumerators in step.hpp carry those names in the same namespace.)
 // Implemented in src/collide (broad phase, pair bookkeeping, parameters) and
 // src/physics/contact.cpp (forces). Switched off by Switches::contact.
 // docs/theory.md ("Contact") states the force law and every derived default.
@@ -17,11 +20,11 @@ struct Workspace;
 
 // Candidate pairs from AABBs with a Verlet skin; rebuilds only when some
 // body moved more than half the skin since the last rebuild.
-void stage_broadphase(const Model& m, State& s, Workspace& w);
+void broad_phase(const Model& m, State& s, Workspace& w);
 // Contact forces for every candidate pair into per-pair slots, contact
 // history update (tangential springs, plastic volume), loads on structures
 // (s.structure_force / s.structure_moment) and the contact energy terms.
-void stage_contact(const Model& m, State& s, Workspace& w);
+void contact_forces(const Model& m, State& s, Workspace& w);
 // Adds the per-pair contact forces to w.force / w.torque in a fixed order
 // (identical results for any thread count).
 void gather_contacts(const Model& m, const State& s, Workspace& w);
@@ -77,7 +80,7 @@ struct ContactCandidate {
   std::int32_t beam = -1;
 };
 
-// Per candidate, written by stage_contact, read by gather_contacts.
+// Per candidate, written by contact_forces, read by gather_contacts.
 struct ContactSlot {
   Vec3 force_b = Vec3::Zero();   // force on b [N]; a gets -force_b
   Vec3 torque_a = Vec3::Zero();  // about a's centroid [N m]
@@ -110,7 +113,7 @@ struct ContactWorkspace {
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
 };
 
-// Force a broad-phase rebuild at the next stage_broadphase (after a restart
+// Force a broad-phase rebuild at the next broad_phase (after a restart
 // or an external change of positions).
 void invalidate_broadphase(ContactWorkspace& cw);
 

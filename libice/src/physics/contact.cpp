@@ -1,0 +1,301 @@
+// Contact forces between convex polyhedra (PHYSICS.md section 5; the force
+// law and every choice are written out in docs/theory.md, "Contact").
+// Narrow phase per broad-phase candidate, cheapest test first: bonded pair,
+// bounding spheres, the cached separating direction, face directions of both
+// bodies, and only then the exact overlap polyhedron (intersect). The first
+// three only reject pairs that are certainly apart (by a margin), so the
+// forces depend on the State alone, never on the cache.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "collide/world_shape.hpp"
+#include "ice/contact.hpp"
+#include "ice/step.hpp"
+
+namespace ice {
+
+PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
+                     double reduced_mass, double friction, double dt, ContactPair& h) {
+  PairForce r;
+  if (!(o.volume > 0.0) || !(o.area > 0.0)) {
+    const std::int32_t a = h.a, b = h.b;
+    h = ContactPair{};
+    h.a = a, h.b = b;
+    return r;
+  }
+  r.in_contact = true;
+  const Vec3 n = o.area_vector_a / o.area;  // from A into B
+  r.normal_dir = n;
+  const double V = o.volume, A = o.area;
+  const double kn = c.normal_stiffness, sp = c.plastic_limit;
+
+  // Plastic (crushed) overlap: grows so that the elastic force never
+  // exceeds sigma_p A, never shrinks while the pair touches.
+  const double vp_old = h.plastic_volume;
+  const double ve_old = std::max(0.0, h.previous_volume - vp_old);
+  double vp = vp_old;
+  if (kn * (V - vp) > sp * A) {
+    vp = V - sp * A / kn;
+    r.plastic = sp * (vp - vp_old);  // force sigma_p A through the plastic depth dV_p / A
+  }
+  const double ve = std::max(0.0, V - vp);
+  const double f_el = kn * ve;
+  const double vn = relative_velocity.dot(n);  // > 0: separating
+  double f_n = 0.0;
+  if (ve > 0.0) {
+    // Viscous part c_n dV/dt with dV/dt = -A vn. Derived c_n gives the
+    // damping ratio zeta of the linearised contact spring k_n A with the
+    // pair's reduced mass: c_n A = 2 zeta sqrt(k_n A m).
+    const double f_v = c.normal_damping > 0.0 ? -c.normal_damping * A * vn
+                                              : -2.0 * c.damping_ratio * std::sqrt(kn * A * reduced_mass) * vn;
+    f_n = std::clamp(f_el + f_v, 0.0, sp * A);
+  }
+  r.normal = f_n;
+  r.elastic = f_el;
+  r.damping = (f_n - f_el) * (-vn) * dt;
+
+  // Stored normal elastic energy, integrated along the elastic overlap:
+  // dE = k_n V_e dV_e / A (exact for any contact whose area follows the
+  // depth; k_n V_e^2 / (2A) for a flat one, used at first touch).
+  double e = h.elastic_energy;
+  if (h.previous_area > 0.0)
+    e += kn * 0.5 * (ve_old + ve) * (ve - ve_old) / (0.5 * (h.previous_area + A));
+  else
+    e = kn * ve * ve / (2.0 * A);
+  e = std::max(0.0, e);
+
+  // Tangential spring: rotate into the current contact plane keeping its
+  // length, add -k_t v_t dt, cap at mu f_n (dynamic Coulomb).
+  const double kt = c.tangential_stiffness;
+  Vec3 ft = h.tangential_spring;
+  const double len = ft.norm();
+  ft -= ft.dot(n) * n;
+  const double plen = ft.norm();
+  ft = plen > 0.0 ? Vec3(ft * (len / plen)) : Vec3::Zero();
+  const Vec3 vt = relative_velocity - vn * n;
+  Vec3 trial = ft - kt * dt * vt;
+  const double cap = friction * f_n;
+  const double tl = trial.norm();
+  if (tl > cap) trial *= tl > 0.0 ? cap / tl : 0.0;
+  const double u_old = kt > 0.0 ? len * len / (2.0 * kt) : 0.0;
+  const double u_new = kt > 0.0 ? trial.squaredNorm() / (2.0 * kt) : 0.0;
+  // Work done on the pair's bodies is ft . v_t dt; what the spring did not
+  // store was dissipated by slip (>= 0 by construction).
+  r.friction = -trial.dot(vt) * dt - (u_new - u_old);
+
+  r.force_b = f_n * n + trial;
+  r.stored = e + u_new;
+  h.tangential_spring = trial;
+  h.plastic_volume = vp;
+  h.previous_volume = V;
+  h.previous_area = A;
+  h.elastic_energy = e;
+  h.touching = f_n > 0.0;
+  return r;
+}
+
+namespace {
+
+// Smallest gap along n between A (below) and B (above): min_B n.v - max_A n.v.
+double gap_along(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Vec3& n) {
+  double amax = -std::numeric_limits<double>::infinity();
+  for (const Vec3& v : a.vertices) amax = std::max(amax, n.dot(v));
+  double bmin = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : b.vertices) bmin = std::min(bmin, n.dot(v));
+  return bmin - amax;
+}
+
+// A face plane of A or B that separates them by more than margin; returns
+// the direction (pointing from A to B) or false.
+bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double margin, Vec3& dir) {
+  for (const Plane& p : a.planes) {
+    double bmin = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : b.vertices) bmin = std::min(bmin, p.normal.dot(v));
+    if (bmin - p.offset > margin && gap_along(a, b, p.normal) > margin) {
+      dir = p.normal;
+      return true;
+    }
+  }
+  for (const Plane& p : b.planes) {
+    double amin = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : a.vertices) amin = std::min(amin, p.normal.dot(v));
+    if (amin - p.offset > margin && gap_along(a, b, -p.normal) > margin) {
+      dir = -p.normal;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void contact_forces(const Model& m, State& s, Workspace& w) {
+  const std::size_t nstruct = m.structures.size();
+  s.structure_force.assign(nstruct, Vec3::Zero());
+  s.structure_moment.assign(nstruct, Vec3::Zero());
+  if (!m.switches.contact) {
+    s.contacts.clear();
+    s.energy.contact_elastic = 0.0;
+    return;
+  }
+  ContactWorkspace& cw = w.contact;
+  if (!cw.built) broad_phase(m, s, w);
+  const ContactCoefficients& c = cw.coeff;
+  const int n = m.body_count();
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+
+  // World shapes of the moving bodies that appear in a candidate.
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    if (cw.in_candidate[i] && m.kind[i] != BodyKind::fixed)
+      update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+
+  // History of each candidate (both lists sorted by (a, b)).
+  auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
+  if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) std::sort(s.contacts.begin(), s.contacts.end(), less);
+  cw.history_of.assign(ncand, -1);
+  for (std::size_t i = 0, j = 0; i < cw.candidates.size() && j < s.contacts.size();) {
+    const auto& p = cw.candidates[i];
+    const auto& q = s.contacts[j];
+    if (p.a == q.a && p.b == q.b) {
+      cw.history_of[i] = static_cast<std::int32_t>(j);
+      ++i, ++j;
+    } else if (less(p, q)) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+
+  const double dt = m.dt;
+  std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : sphere_rejects, plane_rejects, clipped, touching)
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    const ContactCandidate& cd = cw.candidates[k];
+    ContactSlot& slot = cw.slot[k];
+    slot.active = 0;
+    const int a = cd.a, b = cd.b;
+    if (cd.beam >= 0 && cd.beam < static_cast<int>(s.bond.size()) && s.bond[cd.beam] != BondState::broken) continue;
+    const double rsum = m.radius[a] + m.radius[b];
+    const double margin = 1e-9 * std::max(1.0, rsum);
+    const Vec3 d = s.position[b] - s.position[a];
+    if (d.squaredNorm() > (rsum + margin) * (rsum + margin)) {
+      ++sphere_rejects;
+      continue;
+    }
+    const ConvexPolyhedron& wa = cw.world[a];
+    const ConvexPolyhedron& wb = cw.world[b];
+    if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
+      ++plane_rejects;
+      continue;
+    }
+    Vec3 dir;
+    if (find_separating_direction(wa, wb, margin, dir)) {
+      cw.separating_plane[k].normal = dir;
+      cw.has_plane[k] = 1;
+      ++plane_rejects;
+      continue;
+    }
+    cw.has_plane[k] = 0;
+    ++clipped;
+    const Overlap o = intersect(wa, wb);
+    if (o.empty() || !(o.area > 0.0)) continue;
+    ContactPair h;
+    if (cw.history_of[k] >= 0) {
+      h = s.contacts[cw.history_of[k]];
+    } else {
+      h.a = a, h.b = b;
+    }
+    const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
+    const Vec3 vrel = (s.velocity[b] + s.angular_velocity[b].cross(rb)) - (s.velocity[a] + s.angular_velocity[a].cross(ra));
+    const double inv = m.inv_mass[a] + m.inv_mass[b];
+    const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
+    slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
+    if (!slot.result.in_contact) continue;
+    slot.active = 1;
+    ++touching;
+    slot.history = h;
+    slot.point = o.centroid;
+    slot.force_b = slot.result.force_b;
+    slot.torque_a = ra.cross(-slot.force_b);
+    slot.torque_b = rb.cross(slot.force_b);
+  }
+  cw.sphere_rejects += sphere_rejects;
+  cw.plane_rejects += plane_rejects;
+  cw.clipped += clipped;
+  cw.touching += touching;
+
+  // History, loads on structures and energy terms, in candidate order.
+  s.contacts.clear();
+  double stored = 0.0, damping = 0.0, plastic = 0.0, friction = 0.0;
+  const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    const ContactSlot& slot = cw.slot[k];
+    if (!slot.active) continue;
+    s.contacts.push_back(slot.history);
+    stored += slot.result.stored;
+    damping += slot.result.damping;
+    plastic += slot.result.plastic;
+    friction += slot.result.friction;
+    if (have_structure_of) {
+      const ContactCandidate& cd = cw.candidates[k];
+      const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
+      if (sa >= 0 && sa < static_cast<int>(nstruct)) {
+        s.structure_force[sa] -= slot.force_b;
+        s.structure_moment[sa] += slot.point.cross(-slot.force_b);
+      }
+      if (sb >= 0 && sb < static_cast<int>(nstruct)) {
+        s.structure_force[sb] += slot.force_b;
+        s.structure_moment[sb] += slot.point.cross(slot.force_b);
+      }
+    }
+  }
+  s.energy.contact_elastic = stored;
+  s.energy.contact_damping += damping;
+  s.energy.contact_plastic += plastic;
+  s.energy.friction += friction;
+}
+
+void gather_contacts(const Model& m, const State& s, Workspace& w) {
+  if (!m.switches.contact) return;
+  const ContactWorkspace& cw = w.contact;
+  const std::size_t nb = w.force.size();
+  for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
+    const ContactSlot& slot = cw.slot[k];
+    if (!slot.active) continue;
+    const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
+    if (a >= nb || b >= nb) continue;
+    w.force[a] -= slot.force_b;
+    w.torque[a] += slot.torque_a;
+    w.force[b] += slot.force_b;
+    w.torque[b] += slot.torque_b;
+  }
+}
+
+double contact_time_step_limit(const Model& m) {
+  if (!m.switches.contact) return std::numeric_limits<double>::infinity();
+  const ContactCoefficients c = contact_coefficients(m);
+  // Per moving body: the stiffest contact it can have is a full face pressed
+  // flat (k_n x largest face area) or the tangential spring, against an
+  // equal partner (reduced mass m/2). Central-difference limit 2/omega,
+  // shortened by the damping ratio: 2/omega (sqrt(1 + zeta^2) - zeta).
+  double omega2 = 0.0;
+  for (int i = 0; i < m.body_count(); ++i) {
+    if (!(m.inv_mass[i] > 0.0)) continue;
+    const ConvexPolyhedron& p = m.shape[i];
+    double amax = 0.0;
+    for (const auto& f : p.faces) {
+      Vec3 s = Vec3::Zero();
+      for (std::size_t k = 0; k < f.size(); ++k) s += p.vertices[f[k]].cross(p.vertices[f[(k + 1) % f.size()]]);
+      amax = std::max(amax, 0.5 * s.norm());
+    }
+    const double k = std::max(c.normal_stiffness * amax, c.tangential_stiffness);
+    omega2 = std::max(omega2, 2.0 * k * m.inv_mass[i]);
+  }
+  if (!(omega2 > 0.0)) return std::numeric_limits<double>::infinity();
+  const double zeta = c.normal_damping > 0.0 ? 0.0 : c.damping_ratio;  // fixed c_n: no per-pair ratio
+  return 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+}  // namespace ice
