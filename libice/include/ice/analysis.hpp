@@ -173,10 +173,43 @@ void write_envelope_csv(const std::string& path, const Envelope& envelope);
 struct PlotOptions {
   std::string title;
   const ReferenceCurve* reference = nullptr;
+  const FLRecord* background = nullptr;  // e.g. the unfiltered record, drawn faint behind
 };
 void plot_fl(const std::string& path, const FLRecord& record, const std::vector<PeakEvent>& events,
              const PlotOptions& options = {});
 void plot_envelope(const std::string& path, const Envelope& envelope, double width,
                    const PlotOptions& options = {});
+
+// What icefl does, as library calls (the app only parses arguments).
+struct FLJob {
+  std::string run;                // run.h5
+  std::string output;             // fl.csv; the other outputs are named from its stem
+  std::string structure;          // "" = the run's first structure
+  bool stats = false, events = false;
+  std::string plot;               // "" or fl.png / fl.svg
+  std::string reference;          // "" or a reference CSV (L [m], F [N])
+  double resample = 0.0;          // dL [m]; 0 = keep the load samples
+  double lowpass = 0.0;           // cutoff [Hz]; 0 = off
+  double contact_threshold = 0.0; // [N]
+  EventThresholds thresholds;
+};
+// Output names from the CSV path: fl.csv -> fl.stats.json, fl.events.csv,
+// fl.events.json, fl.raw.csv (the unfiltered load samples, when resampled).
+std::string output_stem(const std::string& csv_path);
+// Runs the job, writes every output atomically and returns a short
+// human-readable summary (several lines). Throws ice::Error.
+std::string run_fl_job(const FLJob& job);
+
+struct EnvelopeJob {
+  std::vector<std::string> runs;
+  std::string output;     // envelope.csv; the per-run table goes to <stem>.runs.csv
+  std::string structure;
+  std::string plot, reference;
+  double resample = 0.0;  // dL [m]; 0 = the finest median spacing among the runs
+  double lowpass = 0.0;   // [Hz], applied to every run before the envelope
+  double contact_threshold = 0.0;
+  EventThresholds thresholds;
+};
+std::string run_envelope_job(const EnvelopeJob& job);
 
 }  // namespace ice

@@ -59,13 +59,10 @@ void datablock(std::ostringstream& s, const std::string& name, const std::vector
 }
 
 void axes(std::ostringstream& s, const ForceScale& fs, double width) {
-  s << "set xlabel 'L, length of ice pushed [m]'\n";
+  s << "set xlabel 'L, length of ice pushed [m]'\nset autoscale xfix\n";
   s << "set ylabel 'F, horizontal ice load [" << fs.unit << "]'\n";
   s << "set grid lc rgb '#dddddd'\nset key top left box opaque\nset ytics nomirror\n";
-  if (width > 0.0) {
-    s << "set y2label 'F / w, line load [" << fs.line_unit << "]  (w = " << num(width) << " m)'\n";
-    s << "set link y2 via y/" << num(width) << " inverse y*" << num(width) << "\nset y2tics\n";
-  }
+  if (width > 0.0) s << "set y2label 'F / w, line load [" << fs.line_unit << "]  (w = " << num(width) << " m)'\n";
 }
 
 // Runs gnuplot on the script; the picture is written to `temporary`.
@@ -110,12 +107,20 @@ void run_gnuplot(const std::string& script, const std::string& target) {
     throw Error("gnuplot failed to plot '" + target + "': " + (first.empty() ? "no message" : first));
 }
 
-void render(const std::string& path, const std::string& body) {
+// The line-load axis (y2 = y / width) gets its own round ticks: plot once on
+// the null terminal to learn the y range, then set y2's range from it and
+// plot for real (gnuplot's linked axes would put y2 ticks at y's positions).
+void render(const std::string& path, const std::string& body, const std::string& plot, double width) {
   const std::string terminal = terminal_for(path);
   AtomicPath out(path);
   std::ostringstream s;
-  s << terminal << "\nset output " << quoted(out.temporary()) << "\nset encoding utf8\n" << body
-    << "unset output\n";
+  s << "set encoding utf8\n" << body;
+  if (width > 0.0) {
+    s << "set terminal unknown\n" << plot << "\n";
+    s << "set yrange [GPVAL_Y_MIN:GPVAL_Y_MAX]\nset y2range [GPVAL_Y_MIN/" << num(width) << ":GPVAL_Y_MAX/"
+      << num(width) << "]\nset y2tics\n";
+  }
+  s << terminal << "\nset output " << quoted(out.temporary()) << "\n" << plot << "\nunset output\n";
   run_gnuplot(s.str(), path);
   std::ifstream check(out.temporary(), std::ios::binary | std::ios::ate);
   if (!check || check.tellg() <= 0) throw Error("gnuplot wrote no picture to '" + path + "'");
@@ -131,6 +136,8 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
   for (double f : r.horizontal) max_abs = std::max(max_abs, std::abs(f));
   if (opt.reference)
     for (double f : opt.reference->force) max_abs = std::max(max_abs, std::abs(f));
+  if (opt.background)
+    for (double f : opt.background->horizontal) max_abs = std::max(max_abs, std::abs(f));
   const ForceScale fs = scale_for(max_abs);
   std::ostringstream s;
   if (!opt.title.empty()) s << "set title " << quoted(opt.title) << " noenhanced\n";
@@ -141,8 +148,12 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
     pl.push_back(e.peak_length), pf.push_back(e.peak_force);
     el.push_back(e.end_length), ef.push_back(e.end_force);
   }
-  std::string plots = "$fl using 1:2 with lines lw 1.2 lc rgb '#1f4e9c' title " + quoted("F, " + r.structure) +
-                      " noenhanced";
+  std::string plots;
+  if (opt.background && opt.background->size() > 0) {
+    datablock(s, "bg", opt.background->pushed_length, opt.background->horizontal, fs.factor);
+    plots += "$bg using 1:2 with lines lw 1 lc rgb '#bbbbbb' title 'unfiltered', ";
+  }
+  plots += "$fl using 1:2 with lines lw 1.2 lc rgb '#1f4e9c' title " + quoted("F, " + r.structure) + " noenhanced";
   if (!events.empty()) {
     datablock(s, "peaks", pl, pf, fs.factor);
     datablock(s, "ends", el, ef, fs.factor);
@@ -154,8 +165,7 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
     plots += ", $ref using 1:2 with lines lw 1.5 dt 2 lc rgb '#222222' title " + quoted(opt.reference->label) +
              " noenhanced";
   }
-  s << "plot " << plots << "\n";
-  render(path, s.str());
+  render(path, s.str(), "plot " + plots, r.width);
 }
 
 void plot_envelope(const std::string& path, const Envelope& env, double width, const PlotOptions& opt) {
@@ -188,8 +198,7 @@ void plot_envelope(const std::string& path, const Envelope& env, double width, c
     plots += ", $ref using 1:2 with lines lw 1.5 dt 2 lc rgb '#222222' title " + quoted(opt.reference->label) +
              " noenhanced";
   }
-  s << "plot " << plots << "\n";
-  render(path, s.str());
+  render(path, s.str(), "plot " + plots, width);
 }
 
 }  // namespace ice
