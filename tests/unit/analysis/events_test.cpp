@@ -1,7 +1,9 @@
 // Peak-load events and statistics on synthetic sawtooth records whose
 // events and statistics are known by hand.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
@@ -186,4 +188,75 @@ TEST_CASE("correlation with the supported ice weight", "[analysis]") {
   for (int i = 0; i < 100; ++i) a.push_back(std::cos(2 * pi * i / 100.0)), b.push_back(std::sin(2 * pi * i / 100.0));
   CHECK(std::abs(pearson_correlation(a, b)) < 1e-12);
   CHECK(std::isnan(pearson_correlation({1, 1, 1}, {1, 2, 3})));
+}
+
+namespace {
+
+// The event rules applied by direct scans: the reference for the fast search.
+std::vector<PeakEvent> events_by_direct_scan(const FLRecord& r, const EventThresholds& th) {
+  const std::vector<double>& F = r.horizontal;
+  const std::size_t n = F.size();
+  const double min_peak = std::max(th.min_peak_force, th.min_peak_fraction * *std::max_element(F.begin(), F.end()));
+  std::vector<PeakEvent> out;
+  std::size_t previous_end = 0;
+  bool have_previous = false;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (have_previous && i <= previous_end) continue;
+    if (!(F[i] > F[i - 1] && F[i] >= F[i + 1]) || !(F[i] > 0.0) || F[i] < min_peak) continue;
+    std::size_t low = i;
+    for (std::size_t j = i + 1; j < n && r.time[j] - r.time[i] <= th.max_drop_time; ++j) {
+      if (F[j] > F[i]) break;
+      if (F[j] < F[low]) low = j;
+    }
+    if (low == i || (F[i] - F[low]) / F[i] < th.min_drop_ratio) continue;
+    std::size_t start = have_previous ? previous_end : 0;
+    for (std::size_t k = start; k <= i; ++k)
+      if (F[k] <= F[start]) start = k;
+    PeakEvent e;
+    e.start = start, e.peak = i, e.end = low;
+    out.push_back(e);
+    previous_end = low;
+    have_previous = true;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the fast event search agrees with direct scans on a noisy record", "[analysis]") {
+  // Rising teeth of varying length with multiplicative noise from a fixed
+  // linear congruential sequence, plateaus, slow and abrupt drops.
+  FLRecord r;
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  double level = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double phase = std::fmod(i * 0.0037 + 0.3 * std::sin(i * 0.001), 1.0);
+    level = phase < 0.8 ? 100.0 + 900.0 * phase : (i % 3 == 0 ? 0.5 * level : level);
+    r.time.push_back(0.01 * i);
+    r.pushed_length.push_back(0.0005 * i);
+    r.horizontal.push_back(std::round(level * (1.0 + 0.1 * (uniform() - 0.5))));  // rounding makes ties
+    r.vertical.push_back(0.0);
+    r.lateral.push_back(0.0);
+  }
+  for (double drop_time : {0.05, 0.5, 3.0}) {
+    for (double ratio : {0.05, 0.3}) {
+      EventThresholds th;
+      th.max_drop_time = drop_time;
+      th.min_drop_ratio = ratio;
+      const auto fast = find_peak_events(r, th);
+      const auto slow = events_by_direct_scan(r, th);
+      CAPTURE(drop_time, ratio);
+      REQUIRE(fast.size() == slow.size());
+      CHECK(fast.size() > 5);
+      for (std::size_t k = 0; k < fast.size(); ++k) {
+        CHECK(fast[k].start == slow[k].start);
+        CHECK(fast[k].peak == slow[k].peak);
+        CHECK(fast[k].end == slow[k].end);
+      }
+    }
+  }
 }
