@@ -19,6 +19,12 @@ option(ICE_BUILD_TESTS "Build the tests" ON)
 option(ICE_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# ccache, when installed, shares compiled objects between build folders.
+find_program(ICE_CCACHE ccache)
+if(ICE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros ${ICE_CCACHE})
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(ICE_NATIVE)
   add_compile_options(-march=native)
