@@ -22,6 +22,10 @@ namespace ice {
 
 struct LoadRecord;
 
+// Proposed run-file dataset [S x ns] f64: weight of the ice resting on each
+// structure at each load sample [N]. read_fl_record reads it when present.
+inline constexpr const char* supported_weight_dataset = "/loads/supported_weight";
+
 struct FLRecord {
   std::string structure;                 // structure name
   double width = 0.0;                    // structure width for line loads [m]
@@ -31,7 +35,8 @@ struct FLRecord {
   std::vector<double> vertical;          // V [N]
   std::vector<double> lateral;           // [N]
   // Weight of the ice resting on the structure [N], when the run stores it
-  // (not yet in run.h5: empty, and the correlation is then not reported).
+  // in supported_weight_dataset (icesim does not yet: empty, and the
+  // correlation is then not reported).
   std::vector<double> supported_weight;
   std::size_t size() const { return time.size(); }
 };

@@ -127,6 +127,8 @@ std::string run_fl_job(const FLJob& job) {
       out << ", peak trend " << fmt("%+.3g", st.peak_trend_slope) << " N/m ("
           << (st.peak_trend_sign > 0 ? "increasing" : st.peak_trend_sign < 0 ? "decreasing" : "flat") << ")";
     out << "; in contact " << fmt("%.1f", 100.0 * st.contact_fraction) << " % of the samples\n";
+    if (std::isfinite(st.weight_correlation))
+      out << "  correlation of F with the supported ice weight r = " << fmt("%.3f", st.weight_correlation) << "\n";
   } else if (job.events) {
     out << "  " << events.size() << " peak events\n";
   }

@@ -24,7 +24,20 @@ FLRecord read_fl_record(const std::string& run_path, const std::string& structur
   if (loads.time.empty())
     throw Error("'" + run_path + "' has no load samples (status '" + run.status() + "')");
   const double width = index < static_cast<int>(widths.size()) ? widths[index] : 0.0;
-  return fl_record(loads, index, names[index], width);
+  FLRecord r = fl_record(loads, index, names[index], width);
+  // Not written by icesim yet: /loads/supported_weight [S x ns] f64, the
+  // weight of the ice resting on each structure [N]. Read when present.
+  const h5::File f = h5::File::open_read(run_path);
+  if (f.exists(supported_weight_dataset)) {
+    std::vector<hsize_t> dims;
+    const std::vector<double> w = f.read<double>(supported_weight_dataset, &dims);
+    const std::size_t ns = dims.size() > 1 ? dims[1] : 1;
+    if (w.size() >= r.size() * ns) {
+      r.supported_weight.resize(r.size());
+      for (std::size_t i = 0; i < r.size(); ++i) r.supported_weight[i] = w[i * ns + static_cast<std::size_t>(index)];
+    }
+  }
+  return r;
 }
 
 }  // namespace ice

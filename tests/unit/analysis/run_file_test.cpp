@@ -211,3 +211,19 @@ TEST_CASE("icefl: foreign, empty and truncated files are one clear error and lea
   job.plot = dir / "fl.jpg";
   CHECK_THROWS_WITH(run_fl_job(job), Catch::Contains("must end in .png or .svg"));
 }
+
+TEST_CASE("the supported ice weight is read when the run stores it and correlated with F", "[analysis][run]") {
+  TempDir dir("weight");
+  write_run(dir / "run.h5", 100);
+  CHECK(read_fl_record(dir / "run.h5").supported_weight.empty());
+  {
+    h5::File f = h5::File::open_write(dir / "run.h5");
+    std::vector<double> w;
+    for (int i = 0; i < 100; ++i) w.push_back(2.0 * sawtooth_force(i, 0.0) + 5.0);  // one structure
+    f.write(supported_weight_dataset, w, {100, 1});
+  }
+  const FLRecord r = read_fl_record(dir / "run.h5");
+  REQUIRE(r.supported_weight.size() == 100);
+  CHECK(r.supported_weight[41] == 25.0);
+  CHECK(fl_statistics(r, {}).weight_correlation == Approx(1.0).epsilon(1e-12));
+}
