@@ -30,6 +30,13 @@ void contact_forces(const Model& m, State& s, Workspace& w);
 void gather_contacts(const Model& m, const State& s, Workspace& w);
 // Largest stable time step of the contact springs [s] (no safety factor).
 double contact_time_step_limit(const Model& m);
+// Adds this step's viscous and friction dissipation to s.energy
+// (contact_damping, friction), from the per-pair forces and the mean of the
+// velocities before and after integration (w.velocity_mid,
+// w.angular_velocity_mid): the power the integrator really gave the bodies.
+// Call after stage_integrate, before the ledger residual. (contact_forces
+// itself sets contact_elastic and adds contact_plastic, both from geometry.)
+void record_contact_energy(const Model& m, State& s, const Workspace& w);
 
 // ContactParams with every 0 ("derive") replaced by its documented rule:
 //   k_n = E / h_c, h_c = ice thickness;  k_t = k_n h_c^2 * 2(1-nu)/(2-nu);
@@ -66,7 +73,11 @@ struct PairForce {
   // Energy this step [J]: dissipated by the viscous part, by crushing and by
   // friction slip; stored is the pair's current elastic energy (normal +
   // tangential spring).
+  // (damping and friction here use the given relative velocity; the ledger
+  // uses record_contact_energy's mid-step velocities instead.)
   double damping = 0.0, plastic = 0.0, friction = 0.0, stored = 0.0;
+  Vec3 tangential = Vec3::Zero();     // tangential part of force_b [N]
+  double spring_energy_change = 0.0;  // of the tangential spring this step [J]
   bool in_contact = false;      // keep the pair's history (V > 0)
 };
 PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
@@ -86,6 +97,7 @@ struct ContactSlot {
   Vec3 torque_a = Vec3::Zero();  // about a's centroid [N m]
   Vec3 torque_b = Vec3::Zero();
   Vec3 point = Vec3::Zero();     // overlap centroid [m]
+  Vec3 arm_a = Vec3::Zero(), arm_b = Vec3::Zero();  // point - centroid of a, b [m]
   PairForce result;
   ContactPair history;
   std::uint8_t active = 0;       // touching this step (force may still be 0)

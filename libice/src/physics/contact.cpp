@@ -84,6 +84,8 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
   // store was dissipated by slip (>= 0 by construction).
   r.friction = -trial.dot(vt) * dt - (u_new - u_old);
 
+  r.tangential = trial;
+  r.spring_energy_change = u_new - u_old;
   r.force_b = f_n * n + trial;
   r.stored = e + u_new;
   h.tangential_spring = trial;
@@ -217,6 +219,8 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     ++touching;
     slot.history = h;
     slot.point = o.centroid;
+    slot.arm_a = ra;
+    slot.arm_b = rb;
     slot.force_b = slot.result.force_b;
     slot.torque_a = ra.cross(-slot.force_b);
     slot.torque_b = rb.cross(slot.force_b);
@@ -228,16 +232,14 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
 
   // History, loads on structures and energy terms, in candidate order.
   s.contacts.clear();
-  double stored = 0.0, damping = 0.0, plastic = 0.0, friction = 0.0;
+  double stored = 0.0, plastic = 0.0;
   const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
   for (std::int64_t k = 0; k < ncand; ++k) {
     const ContactSlot& slot = cw.slot[k];
     if (!slot.active) continue;
     s.contacts.push_back(slot.history);
     stored += slot.result.stored;
-    damping += slot.result.damping;
     plastic += slot.result.plastic;
-    friction += slot.result.friction;
     if (have_structure_of) {
       const ContactCandidate& cd = cw.candidates[k];
       const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
@@ -252,8 +254,29 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
   }
   s.energy.contact_elastic = stored;
-  s.energy.contact_damping += damping;
   s.energy.contact_plastic += plastic;
+}
+
+void record_contact_energy(const Model& m, State& s, const Workspace& w) {
+  if (!m.switches.contact) return;
+  const ContactWorkspace& cw = w.contact;
+  const std::size_t nb = w.velocity_mid.size();
+  const double dt = m.dt;
+  double damping = 0.0, friction = 0.0;
+  for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
+    const ContactSlot& slot = cw.slot[k];
+    if (!slot.active) continue;
+    const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
+    if (a >= nb || b >= nb) continue;
+    const Vec3 vrel = (w.velocity_mid[b] + w.angular_velocity_mid[b].cross(slot.arm_b)) -
+                      (w.velocity_mid[a] + w.angular_velocity_mid[a].cross(slot.arm_a));
+    const PairForce& r = slot.result;
+    const double vn = vrel.dot(r.normal_dir);
+    damping += (r.normal - r.elastic) * (-vn) * dt;
+    // Work of the tangential force on the bodies minus what the spring stored.
+    friction += -r.tangential.dot(vrel - vn * r.normal_dir) * dt - r.spring_energy_change;
+  }
+  s.energy.contact_damping += damping;
   s.energy.friction += friction;
 }
 
