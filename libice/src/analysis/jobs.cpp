@@ -29,6 +29,16 @@ std::string force_text(double F) {
 
 std::string line_load_text(double q) { return std::isfinite(q) ? fmt("%.3g kN/m", q) : "no width"; }
 
+// Fails before anything is read or written.
+void check_outputs(const std::string& output, const std::string& plot) {
+  { AtomicPath probe(output); }
+  if (!plot.empty()) {
+    AtomicPath probe(plot);
+    if (!ends_with(plot, ".png") && !ends_with(plot, ".svg") && !ends_with(plot, ".PNG") && !ends_with(plot, ".SVG"))
+      throw Error("plot file '" + plot + "' must end in .png or .svg");
+  }
+}
+
 void check_options(double resample, double lowpass, double contact_threshold) {
   if (resample < 0.0 || !std::isfinite(resample)) throw Error("--resample must be a positive length in metres");
   if (lowpass < 0.0 || !std::isfinite(lowpass)) throw Error("--lowpass must be a positive frequency in Hz");
@@ -63,11 +73,7 @@ std::string output_stem(const std::string& csv_path) {
 std::string run_fl_job(const FLJob& job) {
   if (job.output.empty()) throw Error("no output file given (-o fl.csv)");
   check_options(job.resample, job.lowpass, job.contact_threshold);
-  // Check every output folder before the (possibly long) read.
-  { AtomicPath probe(job.output); }
-  if (!job.plot.empty()) {
-    AtomicPath probe(job.plot);
-  }
+  check_outputs(job.output, job.plot);  // before the (possibly long) read
   const ReferenceCurve reference = job.reference.empty() ? ReferenceCurve{} : read_reference_csv(job.reference);
 
   const Processed p = process(job.run, job.structure, job.lowpass, job.resample);
@@ -142,10 +148,7 @@ std::string run_envelope_job(const EnvelopeJob& job) {
   if (job.runs.empty()) throw Error("envelope needs at least one run file");
   if (job.output.empty()) throw Error("no output file given (-o envelope.csv)");
   check_options(job.resample, job.lowpass, job.contact_threshold);
-  { AtomicPath probe(job.output); }
-  if (!job.plot.empty()) {
-    AtomicPath probe(job.plot);
-  }
+  check_outputs(job.output, job.plot);
   const ReferenceCurve reference = job.reference.empty() ? ReferenceCurve{} : read_reference_csv(job.reference);
 
   std::vector<FLRecord> records;

@@ -210,6 +210,7 @@ TEST_CASE("icefl: foreign, empty and truncated files are one clear error and lea
   job.reference.clear();
   job.plot = dir / "fl.jpg";
   CHECK_THROWS_WITH(run_fl_job(job), Catch::Contains("must end in .png or .svg"));
+  CHECK(dir.files() == 6);  // the five inputs and ref.csv: still nothing written
 }
 
 TEST_CASE("the supported ice weight is read when the run stores it and correlated with F", "[analysis][run]") {
