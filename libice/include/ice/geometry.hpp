@@ -29,14 +29,25 @@ struct ConvexPolyhedron {
   static ConvexPolyhedron prism(std::span<const Vec2> plan, double z_bottom, double z_top);
   static ConvexPolyhedron box(const Vec3& lo, const Vec3& hi);
 
-  // x -> R x + t, applied to vertices and planes.
+  // x -> R x + t, applied to vertices and planes (R a rotation).
   ConvexPolyhedron transformed(const Mat3& R, const Vec3& t) const;
 
   // Throws ice::Error naming the first problem: empty, non-planar face,
   // non-convex (a vertex outside a face plane by more than tol), wrong
-  // orientation, zero volume.
+  // orientation, zero volume. Lengths are compared with tol x max(1, size),
+  // size the bounding-box diagonal, so tol is relative for large bodies.
   void validate(double tol = 1e-9) const;
+
+  bool empty() const { return vertices.empty(); }
 };
+
+// Centre (mean of the vertices) and the radius that encloses every vertex:
+// the cheap rejection test of intersect() and of broad phases.
+struct BoundingSphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;
+};
+BoundingSphere bounding_sphere(const ConvexPolyhedron& p);
 
 // Mass properties for uniform unit density: multiply volume and inertia by
 // the density. Inertia is about the centroid, in the polyhedron's axes.
@@ -69,6 +80,11 @@ ClippedVolume clipped_volume(const ConvexPolyhedron& p, const Plane& h);
 //                (t_B a translation of B), so n = S_A/|S_A| points from A
 //                into B and a repulsive force on B acts along +n.
 //  area          |S_A|, the contact area.
+// Faces of A and B that are coplanar (within a tolerance of 1e-12 of the
+// pair's size and position scale) with the same outward normal are counted
+// once, on A. Coplanar faces with opposite normals mean the bodies only
+// touch: empty overlap. Identical bodies give V = |A| and S_A = 0.
+// No heap allocation for polyhedra up to 64 vertices and 64 faces.
 struct Overlap {
   double volume = 0.0;
   Vec3 centroid = Vec3::Zero();

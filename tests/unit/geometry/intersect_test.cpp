@@ -1,0 +1,204 @@
+// Intersection of convex polyhedra against closed forms, the area vector
+// against a finite-difference gradient of the volume, symmetry, degenerate
+// inputs and determinism.
+#include <catch2/catch.hpp>
+#include <cstring>
+
+#include "shapes.hpp"
+
+using namespace ice;
+
+namespace {
+
+bool finite(const Overlap& o) {
+  return std::isfinite(o.volume) && o.centroid.allFinite() && o.area_vector_a.allFinite() && std::isfinite(o.area);
+}
+
+bool same_bits(const Overlap& a, const Overlap& b) {
+  return std::memcmp(&a.volume, &b.volume, sizeof(double)) == 0 &&
+         std::memcmp(a.centroid.data(), b.centroid.data(), 3 * sizeof(double)) == 0 &&
+         std::memcmp(a.area_vector_a.data(), b.area_vector_a.data(), 3 * sizeof(double)) == 0;
+}
+
+// A rhombus (square turned 45 degrees) of half-diagonal r in plan.
+std::vector<Vec2> diamond(double r) { return {{r, 0}, {0, r}, {-r, 0}, {0, -r}}; }
+
+}  // namespace
+
+TEST_CASE("offset boxes: volume, centroid and area vector in closed form", "[geometry][intersect]") {
+  const auto a = ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  const auto b = ConvexPolyhedron::box(Vec3(0.5, 0.2, -0.3), Vec3(1.5, 1.2, 0.7));
+  const auto o = intersect(a, b);
+  CHECK(o.volume == Approx(0.5 * 0.8 * 0.7).epsilon(1e-14));
+  CHECK((o.centroid - Vec3(0.75, 0.6, 0.35)).norm() < 1e-14);
+  // Faces of the overlap on A: x = 1 (0.8 x 0.7, +x), y = 1 (0.5 x 0.7, +y), z = 0 (0.5 x 0.8, -z).
+  CHECK((o.area_vector_a - Vec3(0.56, 0.35, -0.4)).norm() < 1e-14);
+  CHECK(o.area == Approx(Vec3(0.56, 0.35, -0.4).norm()).epsilon(1e-14));
+  const auto r = intersect(b, a);
+  CHECK(r.volume == Approx(o.volume).epsilon(1e-14));
+  CHECK((r.area_vector_a + o.area_vector_a).norm() < 1e-14);
+}
+
+TEST_CASE("prisms with coplanar faces: each overlap face counted once", "[geometry][intersect]") {
+  const double h = 0.045;
+  SECTION("diamonds side by side, same top and bottom planes") {
+    // |x|+|y| <= 1 and |x-d|+|y| <= 1 overlap in a diamond of half-diagonal 1 - d/2.
+    const auto a = ConvexPolyhedron::prism(diamond(1.0), 0.0, h);
+    for (double d : {0.0, 0.3, 1.0, 1.7}) {
+      const auto b = a.transformed(Mat3::Identity(), Vec3(d, 0, 0));
+      const auto o = intersect(a, b);
+      const double r = 1.0 - d / 2;
+      CHECK(o.volume == Approx(2 * r * r * h).epsilon(1e-13));
+      CHECK((o.centroid - Vec3(d / 2, 0, h / 2)).norm() < 1e-13);
+      // Only the two slanted walls of A facing +x are inside B: their area
+      // vectors sum to +x times the overlap's height times its width (2r).
+      // At d = 0 the bodies coincide and all of A's closed surface counts: S_A = 0.
+      const Vec3 expected = d == 0.0 ? Vec3::Zero() : Vec3(2 * r * h, 0, 0);
+      CHECK((o.area_vector_a - expected).norm() < 1e-13);
+      CHECK(intersect(b, a).volume == Approx(o.volume).epsilon(1e-13));
+    }
+  }
+  SECTION("hexagonal prisms offset vertically, side walls coplanar") {
+    const auto a = ConvexPolyhedron::prism(test::regular_polygon(6, 0.3), 0.0, h);
+    const double area = 1.5 * std::sqrt(3.0) * 0.09;
+    const auto b = a.transformed(Mat3::Identity(), Vec3(0, 0, 0.3 * h));
+    const auto o = intersect(a, b);
+    CHECK(o.volume == Approx(area * 0.7 * h).epsilon(1e-13));
+    CHECK((o.centroid - Vec3(0, 0, 0.3 * h + 0.35 * h)).norm() < 1e-13);
+    CHECK((o.area_vector_a - Vec3(0, 0, area)).norm() < 1e-13);  // A's top face
+  }
+  SECTION("identical bodies: the whole body, zero area vector") {
+    const auto a = ConvexPolyhedron::prism(test::regular_polygon(6, 0.3, 0.1), 0.0, h)
+                       .transformed(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()).toRotationMatrix(), Vec3(7, 1, 0));
+    const auto o = intersect(a, a);
+    REQUIRE(finite(o));
+    CHECK(o.volume == Approx(mass_properties(a).volume).epsilon(1e-12));
+    CHECK((o.centroid - mass_properties(a).centroid).norm() < 1e-12);
+    CHECK(o.area < 1e-12);
+  }
+}
+
+TEST_CASE("nested bodies", "[geometry][intersect]") {
+  const auto big = ConvexPolyhedron::box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+  const auto small = ConvexPolyhedron::prism(test::regular_polygon(6, 0.2), -0.1, 0.2);
+  const auto m = mass_properties(small);
+  for (const auto& o : {intersect(big, small), intersect(small, big)}) {
+    REQUIRE(finite(o));
+    CHECK(o.volume == Approx(m.volume).epsilon(1e-13));
+    CHECK((o.centroid - m.centroid).norm() < 1e-13);
+    CHECK(o.area < 1e-13);  // no net area: either no faces on A, or all of A's closed surface
+  }
+}
+
+TEST_CASE("degenerate contacts give zero or tiny volume and no NaN", "[geometry][intersect]") {
+  const auto a = ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  SECTION("face to face touching") {
+    for (const Vec3& t : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0.3, 0.4, 1.0)}) {
+      const auto b = a.transformed(Mat3::Identity(), t);
+      const auto o = intersect(a, b);
+      REQUIRE(finite(o));
+      CHECK(o.volume == 0.0);
+      CHECK(o.area == 0.0);
+    }
+  }
+  SECTION("face to face touching after a rotation (planes equal only to rounding)") {
+    const Mat3 R = Eigen::AngleAxisd(0.4, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+    const auto ra = a.transformed(R, Vec3(3, 2, 1));
+    const auto rb = a.transformed(R, Vec3(3, 2, 1) + R * Vec3(0.2, 0.6, 1.0));
+    const auto o = intersect(ra, rb);
+    REQUIRE(finite(o));
+    CHECK(o.volume == 0.0);
+  }
+  SECTION("edge to edge and vertex to face touching") {
+    // Cube turned 45 degrees about y (top edge along y at height sqrt 2),
+    // the other turned about x (bottom edge along x) resting on it.
+    const Mat3 Ry = Eigen::AngleAxisd(pi / 4, Vec3::UnitY()).toRotationMatrix();
+    const Mat3 Rx = Eigen::AngleAxisd(pi / 4, Vec3::UnitX()).toRotationMatrix();
+    const auto c = ConvexPolyhedron::box(Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5));
+    const double s = std::sqrt(0.5);
+    const auto lower = c.transformed(Ry, Vec3(0, 0, 0));
+    const auto upper = c.transformed(Rx, Vec3(0, 0, 2 * s));
+    const auto o = intersect(lower, upper);
+    REQUIRE(finite(o));
+    CHECK(o.volume >= 0.0);
+    CHECK(o.volume < 1e-14);
+    const auto corner = ConvexPolyhedron::from_points(std::vector<Vec3>{
+        Vec3(0.5, 0.5, 1.0), Vec3(1.5, 0.5, 2.0), Vec3(-0.5, 0.5, 2.0), Vec3(0.5, 1.5, 2.0), Vec3(0.5, -0.5, 2.0)});
+    const auto ov = intersect(a, corner);  // pyramid apex on A's top face
+    REQUIRE(finite(ov));
+    CHECK(ov.volume == 0.0);
+  }
+  SECTION("barely overlapping") {
+    for (double depth : {1e-6, 1e-9, 1e-11}) {
+      const auto b = a.transformed(Mat3::Identity(), Vec3(0.25, 0.5, 1.0 - depth));
+      const auto o = intersect(a, b);
+      REQUIRE(finite(o));
+      const double dz = 1.0 - (1.0 - depth);  // the depth as represented
+      // Relative accuracy is limited to ~1e-16 / depth by the vertex coordinates.
+      CHECK(o.volume == Approx(0.75 * 0.5 * dz).epsilon(1e-4));
+      // A's top face inside B, and slivers of A's x = 1 and y = 1 walls.
+      CHECK((o.area_vector_a - Vec3(0.5 * dz, 0.75 * dz, 0.375)).norm() < 1e-14);
+    }
+  }
+}
+
+TEST_CASE("area vector is minus the gradient of the volume in B's translation", "[geometry][intersect]") {
+  std::mt19937_64 rng(3);
+  int checked = 0;
+  for (int k = 0; k < 200 && checked < 40; ++k) {
+    const auto a = test::random_prism(rng, Vec3::Zero(), 0.05);
+    const auto b = test::random_prism(rng, Vec3(0.5, 0.0, 0.0), 0.2);
+    const auto o = intersect(a, b);
+    if (o.volume < 1e-4) continue;
+    const double step = 1e-5;
+    Vec3 grad;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 e = step * Vec3::Unit(i);
+      grad[i] = (intersect(a, b.transformed(Mat3::Identity(), e)).volume -
+                 intersect(a, b.transformed(Mat3::Identity(), -e)).volume) / (2 * step);
+    }
+    INFO("pair " << k << " S_A " << o.area_vector_a.transpose() << " -grad " << -grad.transpose());
+    CHECK((o.area_vector_a + grad).norm() < 1e-5 * o.area);
+    // Symmetry: S_A(A,B) = -S_A(B,A) and the volumes agree.
+    const auto r = intersect(b, a);
+    CHECK((r.area_vector_a + o.area_vector_a).norm() < 1e-12 * o.area);
+    CHECK(r.volume == Approx(o.volume).epsilon(1e-12));
+    CHECK((r.centroid - o.centroid).norm() < 1e-12);
+    ++checked;
+  }
+  CHECK(checked == 40);
+}
+
+TEST_CASE("intersection is deterministic to the bit", "[geometry][intersect]") {
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 100; ++k) {
+    const auto a = test::random_prism(rng, Vec3::Zero(), 0.05);
+    const auto b = test::random_prism(rng, Vec3(0.4, 0.1, 0.0), 0.3);
+    const auto first = intersect(a, b);
+    const auto second = intersect(a, b);
+    CHECK(same_bits(first, second));
+    CHECK(finite(first));
+    CHECK(first.volume >= 0.0);
+  }
+}
+
+TEST_CASE("bad input is rejected with a clear message", "[geometry][validate]") {
+  using Catch::Matchers::Contains;
+  const std::vector<Vec2> cw = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  CHECK_THROWS_WITH(ConvexPolyhedron::prism(cw, 0, 1), Contains("clockwise"));
+  const std::vector<Vec2> dart = {{0, 0}, {2, 0}, {1, 0.3}, {1, 2}};
+  CHECK_THROWS_WITH(ConvexPolyhedron::prism(dart, 0, 1), Contains("not convex"));
+  const std::vector<Vec2> sq = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  CHECK_THROWS_WITH(ConvexPolyhedron::prism(sq, 1, 1), Contains("z_top"));
+  CHECK_THROWS_WITH(ConvexPolyhedron::from_points(std::vector<Vec3>{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0),
+                                                                    Vec3(1, 1, 0)}),
+                    Contains("coplanar"));
+  auto box = ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  auto flipped = box;
+  std::reverse(flipped.faces[2].begin(), flipped.faces[2].end());
+  CHECK_THROWS_WITH(flipped.validate(), Contains("orientation"));
+  auto dented = box;
+  dented.vertices[0] = Vec3(0.5, 0.5, 0.5);
+  CHECK_THROWS_WITH(dented.validate(), Contains("face"));
+  CHECK_THROWS_WITH(ConvexPolyhedron{}.validate(), Contains("empty"));
+}
