@@ -58,6 +58,26 @@ void datablock(std::ostringstream& s, const std::string& name, const std::vector
   s << "EOD\n";
 }
 
+// Long records are drawn from their minimum and maximum in each of 4000
+// index bins (in sample order), which keeps every peak and drop visible and
+// gnuplot fast; short ones are drawn as they are.
+void record_block(std::ostringstream& s, const std::string& name, const std::vector<double>& x,
+                  const std::vector<double>& y, double y_factor) {
+  const std::size_t n = x.size(), bins = 4000;
+  if (n <= 2 * bins) return datablock(s, name, x, y, y_factor);
+  std::vector<double> dx, dy;
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t lo = b * n / bins, hi = (b + 1) * n / bins;  // [lo, hi)
+    std::size_t imin = lo, imax = lo;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (y[i] < y[imin]) imin = i;
+      if (y[i] > y[imax]) imax = i;
+    }
+    for (std::size_t i : {std::min(imin, imax), std::max(imin, imax)}) dx.push_back(x[i]), dy.push_back(y[i]);
+  }
+  datablock(s, name, dx, dy, y_factor);
+}
+
 void axes(std::ostringstream& s, const ForceScale& fs, double width) {
   s << "set xlabel 'L, length of ice pushed [m]'\nset autoscale xfix\n";
   s << "set ylabel 'F, horizontal ice load [" << fs.unit << "]'\n";
@@ -142,7 +162,7 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
   std::ostringstream s;
   if (!opt.title.empty()) s << "set title " << quoted(opt.title) << " noenhanced\n";
   axes(s, fs, r.width);
-  datablock(s, "fl", r.pushed_length, r.horizontal, fs.factor);
+  record_block(s, "fl", r.pushed_length, r.horizontal, fs.factor);
   std::vector<double> pl, pf, el, ef;
   for (const PeakEvent& e : events) {
     pl.push_back(e.peak_length), pf.push_back(e.peak_force);
@@ -150,7 +170,7 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
   }
   std::string plots;
   if (opt.background && opt.background->size() > 0) {
-    datablock(s, "bg", opt.background->pushed_length, opt.background->horizontal, fs.factor);
+    record_block(s, "bg", opt.background->pushed_length, opt.background->horizontal, fs.factor);
     plots += "$bg using 1:2 with lines lw 1 lc rgb '#bbbbbb' title 'unfiltered', ";
   }
   plots += "$fl using 1:2 with lines lw 1.2 lc rgb '#1f4e9c' title " + quoted("F, " + r.structure) + " noenhanced";
@@ -185,10 +205,18 @@ void plot_envelope(const std::string& path, const Envelope& env, double width, c
   std::ostringstream s;
   if (!opt.title.empty()) s << "set title " << quoted(opt.title) << " noenhanced\n";
   axes(s, fs, width);
+  // Long envelopes are drawn per bin of grid points: lowest min, highest
+  // max, and the mean at the bin's middle point.
+  const std::size_t n = L.size(), bins = n > 8000 ? 4000 : n;
   s << "$env << EOD\n";
-  for (std::size_t k = 0; k < L.size(); ++k)
-    s << num(L[k]) << ' ' << num(lo[k] / fs.factor) << ' ' << num(hi[k] / fs.factor) << ' '
-      << num(mean[k] / fs.factor) << '\n';
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t a = b * n / bins, e = (b + 1) * n / bins;
+    double bl = lo[a], bh = hi[a];
+    for (std::size_t k = a; k < e; ++k) bl = std::min(bl, lo[k]), bh = std::max(bh, hi[k]);
+    const std::size_t mid = (a + e) / 2;
+    s << num(L[mid]) << ' ' << num(bl / fs.factor) << ' ' << num(bh / fs.factor) << ' ' << num(mean[mid] / fs.factor)
+      << '\n';
+  }
   s << "EOD\n";
   std::string plots = "$env using 1:2:3 with filledcurves fc rgb '#9ecae1' fs solid 0.7 noborder title " +
                       quoted("min-max envelope, " + std::to_string(most_runs) + " runs") +
