@@ -41,3 +41,6 @@ endif()
 add_library(ice INTERFACE)
 target_link_libraries(ice INTERFACE ice_util ice_geometry ice_mesh ice_model ice_collide ice_physics ice_step ice_io ice_analysis)
 add_library(ice::ice ALIAS ice)
+
+# The io module's run driver (run_case) calls step(): link it after ice_step.
+target_link_libraries(ice_io PUBLIC ice_step)
