@@ -1,0 +1,42 @@
+// The render spec: everything that decides how frames look. Read from a JSON
+// file (--spec), overridden by command-line options, and written resolved
+// (camera and colour range filled in) beside the frames as render.json.
+//
+// JSON keys (all optional):
+//   "width", "height"   image size [px] (default 1280 x 720)
+//   "camera"            "side" | "iso" | "top" | "edge", or
+//                       {"eye": [x,y,z], "target": [x,y,z], "up": [x,y,z], "fov_deg": 30} [m, degrees]
+//   "colour"            "fragment" | "damage" | "speed" | "elevation" ("color" accepted)
+//   "damage"            "max" | "mean": a body's damage from its beams'
+//   "range"             [lo, hi] in the field's units, or "series" (default:
+//                       the range over all frames of the sequence)
+//   "edges", "labels", "colour_bar", "inset"   booleans (inset: the F-L record)
+//   "samples"           multisampling, 1 or 4
+#pragma once
+#include <optional>
+#include <string>
+
+#include "icerender/camera.hpp"
+#include "icerender/fields.hpp"
+
+namespace ice::render {
+
+struct RenderSpec {
+  int width = 1280, height = 720;
+  std::string camera = "iso";  // preset name, or "custom" (then custom_camera)
+  Camera custom_camera;
+  ColourField colour = ColourField::fragment;
+  DamageReduce damage = DamageReduce::max;
+  std::optional<Range> range;  // manual; empty = series-wide
+  bool edges = true, labels = true, colour_bar = true, inset = false;
+  int samples = 4;
+};
+
+// Parses spec JSON text; `where` names the source in error messages.
+// Unknown keys and wrong types are ice::Error.
+RenderSpec parse_spec(const std::string& json_text, const std::string& where);
+RenderSpec read_spec(const std::string& path);
+// Checks sizes and values; ice::Error naming the first bad one.
+void validate(const RenderSpec& spec);
+
+}  // namespace ice::render
