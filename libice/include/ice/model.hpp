@@ -61,6 +61,42 @@ struct Switches {
   bool fracture = true;
 };
 
+// Stresses at one end section of a beam, from its forces (docs/theory.md,
+// "Failure and cohesive softening"): normal = worst-fibre normal stress,
+// tension positive; shear = shear-force plus torsion shear stress [Pa].
+struct SectionStress {
+  double normal = 0.0;
+  double shear = 0.0;
+};
+// A failure criterion: returns its index, the beam fails when >= 1.
+// Swappable through Model::failure_criterion.
+using FailureCriterion = double (*)(const SectionStress&, const BeamMaterial&);
+// The default (PHYSICS.md section 4): (tau/tau_s)^2 + sigma/sigma_t.
+// Defined in src/physics/failure.cpp.
+double mixed_mode_failure(const SectionStress& s, const BeamMaterial& mat);
+
+// Per-beam coefficients derived by finalize() for the beam stage (flat,
+// compact, read every step). Local axes: e1 along the beam a -> b,
+// e2 in-plane normal, e3 out-of-plane normal (the columns of Beam::frame).
+struct BeamCoefficients {
+  Mat3 frame0 = Mat3::Identity();  // beam frame at t = 0 (world = body axes at t = 0)
+  double rest_length = 0.0;        // centroid distance at t = 0 [m]
+  double axial = 0.0;              // EA/L [N/m]
+  double torsion = 0.0;            // GJ/L [N m]
+  // Rotation-rotation blocks of the Timoshenko stiffness with the chord
+  // frame (no transverse nodal displacement): M = k1 theta_near + k2 theta_far,
+  // k1 = EI(4+Phi)/(L(1+Phi)), k2 = EI(2-Phi)/(L(1+Phi)), Phi = 12EI/(kappa G A L^2).
+  double bend_out1 = 0.0, bend_out2 = 0.0;  // about e2 (I_out: bending out of the sheet plane)
+  double bend_in1 = 0.0, bend_in2 = 0.0;    // about e3 (I_in: in-plane bending)
+  double damping_time = 0.0;       // beta: damping forces = beta K d(deformation)/dt [s]
+  // Section data for the failure check.
+  double area = 0.0;               // A [m^2]
+  double modulus_out = 0.0;        // W_out = I_out / (h/2) [m^3]
+  double modulus_in = 0.0;         // W_in = I_in / (b/2) [m^3]
+  double torsion_modulus = 0.0;    // W_t = J / min(b, h) [m^3]
+  double fracture_energy = 0.0;    // G_f b h [J]
+};
+
 struct Beam {
   std::int32_t a = -1, b = -1;   // bodies, a < b
   BeamSection section;
@@ -100,6 +136,18 @@ struct Model {
   // body_beams[body_beam_start[i] .. body_beam_start[i+1]).
   std::vector<std::int32_t> body_beam_start, body_beams;
 
+  // Derived by finalize() (docs/theory.md).
+  std::vector<BeamCoefficients> beam_coef;   // per beam
+  double beam_modulus_scale = 1.0;           // calibration factor applied to E and G (1 without calibration)
+  // Faces of every body in its body frame (drag): faces of body i are
+  // face_start[i] .. face_start[i+1] in face_area / face_centroid / face_normal.
+  std::vector<std::int32_t> face_start;
+  std::vector<double> face_area;
+  std::vector<Vec3> face_centroid, face_normal;
+  int driven_count = 0;                      // number of driven bodies
+  double initial_buoyancy_potential = 0.0;   // [J], so ledger potentials start at 0
+  FailureCriterion failure_criterion = nullptr;  // nullptr: mixed_mode_failure
+
   double ice_density = 930.0;          // rho_i [kg/m^3]
   double ice_thickness = 0.045;        // h [m]
   double gravity = 9.81;               // g [m/s^2], acting in -z
@@ -117,6 +165,10 @@ struct Model {
 // Model assembly. add_body takes a shape in world coordinates at t = 0,
 // computes its exact mass properties and stores it re-centred.
 int add_body(Model& m, const ConvexPolyhedron& world_shape, double density, BodyKind kind, BodyRole role);
+// add_beam joins bodies a and b (any order; stored with a < b). A section
+// length of 0 is replaced by the centroid distance. The beam frame: e1 along
+// the chord, e2 = ez x e1 normalised (ex x e1 for a near-vertical chord),
+// e3 = e1 x e2.
 int add_beam(Model& m, int a, int b, const BeamSection& section);
 // Derived data: adjacency, beam moduli (calibration), damping coefficients,
 // contact parameters from the material. Call once after the last add_*.

@@ -43,6 +43,7 @@ struct EnergyLedger {
   double contact_plastic = 0.0;     // dissipated by crushing
   double friction = 0.0;            // dissipated
   double driven_work = 0.0;         // work done by the driven boundary (input)
+  double external_work = 0.0;       // work of State::external_force (input)
   double residual = 0.0;
 };
 
@@ -68,6 +69,10 @@ struct State {
   // Loads on each structure (sum of contact forces on its bodies) [N], [N m]
   std::vector<Vec3> structure_force;
   std::vector<Vec3> structure_moment;  // about the world origin
+
+  // Optional external forces at the body centroids [N] (test loads, user
+  // loads); empty means none. Their work is EnergyLedger::external_work.
+  std::vector<Vec3> external_force;
 
   double pushed_length = 0.0;  // L: displacement of the driven boundary [m]
   EnergyLedger energy;

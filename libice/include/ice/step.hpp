@@ -27,6 +27,19 @@ struct Workspace {
   std::array<double, stage_count> stage_seconds{};  // wall time per stage (accumulated)
   bool profile = false;                       // time the stages
   ContactWorkspace contact;                   // broad phase, pair slots (src/collide, physics/contact.cpp)
+
+  // Physics scratch (src/physics), all written per body or per beam and
+  // summed in a fixed order.
+  std::vector<Mat3> rotation;                   // per body: R(orientation) at the start of the step
+  std::vector<std::array<Vec3, 3>> beam_damping_slot;  // per beam: damping force on b, damping torques on a, b
+  std::vector<double> beam_energy;              // per beam: stored elastic energy (intact or cohesive) [J]
+  std::vector<double> beam_fracture;            // per beam: energy dissipated by softening this step [J]
+  std::vector<Vec3> water_force, water_torque;  // per body: buoyancy + drag
+  std::vector<Vec3> drag_force, drag_torque;    // per body: drag alone (ledger)
+  std::vector<double> buoyancy_potential;       // per body [J]
+  std::vector<Vec3> velocity_mid, angular_velocity_mid;  // per body: mean of the velocities before and after integrate
+  std::vector<double> kinetic;                  // per body: kinetic energy after integrate [J]
+  std::int64_t failures_this_step = 0;          // beams that failed (intact -> cohesive) in this step
   void resize(const Model& m);
 };
 
@@ -40,5 +53,13 @@ void step(const Model& m, State& s, Workspace& w);
 // Largest stable time step for the model [s] (beams, contacts, damping,
 // rotations), before the safety factor; see docs/theory.md.
 double stable_time_step(const Model& m);
+// The safety factor applied to stable_time_step for the default time step.
+inline constexpr double time_step_safety_factor = 0.8;
+inline double recommended_time_step(const Model& m) { return time_step_safety_factor * stable_time_step(m); }
+
+// Finite-value check of the State (positions, orientations, velocities);
+// throws NumericalError naming the first bad body and, when one of its beams
+// carries a non-finite force, the beam. step() calls it after each step.
+void check_finite(const Model& m, const State& s, const Workspace& w);
 
 }  // namespace ice

@@ -1,0 +1,20 @@
+// Driven bodies: prescribed velocity, rotation locked (PHYSICS.md section 2).
+// Also caches each body's rotation matrix for the stages of this step.
+#include "physics/stages.hpp"
+
+namespace ice {
+
+void drive_bodies(const Model& m, State& s, Workspace& w) {
+  const int n = m.body_count();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (m.kind[i] == BodyKind::driven) {
+      s.velocity[i] = m.drive_velocity;
+      s.angular_velocity[i].setZero();
+      s.orientation[i] = Quat::Identity();
+    }
+    w.rotation[i] = s.orientation[i].toRotationMatrix();
+  }
+}
+
+}  // namespace ice

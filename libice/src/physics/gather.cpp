@@ -1,0 +1,38 @@
+// Gather the per-interaction force slots per body in a fixed order (CSR
+// adjacency, beams in increasing index), so the sums are identical for any
+// thread count; then the contacts (gather_contacts) and external loads.
+#include "ice/contact.hpp"
+#include "physics/stages.hpp"
+
+namespace ice {
+
+void gather_forces(const Model& m, State& s, Workspace& w) {
+  const int n = m.body_count();
+  const bool water = m.switches.water && m.water.enabled;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (m.kind[i] == BodyKind::fixed) continue;
+    Vec3 f = w.force[i], t = w.torque[i];
+    if (water) f += w.water_force[i], t += w.water_torque[i];
+    for (int e = m.body_beam_start[i]; e < m.body_beam_start[i + 1]; ++e) {
+      const int k = m.body_beams[e];
+      const auto& slot = w.beam_slot[k];
+      if (m.beams[k].a == i) {
+        f += slot[0], t += slot[1];
+      } else {
+        f += slot[2], t += slot[3];
+      }
+    }
+    w.force[i] = f;
+    w.torque[i] = t;
+  }
+#if ICE_HAVE_CONTACT
+  if (m.switches.contact) gather_contacts(m, s, w);
+#endif
+  if (!s.external_force.empty()) {
+    for (int i = 0; i < n; ++i)
+      if (m.kind[i] == BodyKind::dynamic) w.force[i] += s.external_force[i];
+  }
+}
+
+}  // namespace ice

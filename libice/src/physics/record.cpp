@@ -1,0 +1,65 @@
+// The energy ledger (docs/theory.md, "Energy ledger"). Stored terms are
+// current values (potentials relative to t = 0), dissipated and input terms
+// are cumulative. Powers of velocity-dependent forces use the mean of the
+// velocities before and after the step, which makes them consistent with the
+// kinetic energy change of the integrator. Sums run serially in body and
+// beam order (fixed for any thread count).
+#include "physics/stages.hpp"
+
+namespace ice {
+
+void record_energy(const Model& m, State& s, Workspace& w) {
+  EnergyLedger& e = s.energy;
+  const int n = m.body_count();
+  const double dt = m.dt;
+  const bool water = m.switches.water && m.water.enabled;
+  double kinetic = 0.0, gravity = 0.0, buoyancy = 0.0, drag = 0.0, driven = 0.0, external = 0.0;
+  const bool has_external = !s.external_force.empty();
+  for (int i = 0; i < n; ++i) {
+    kinetic += w.kinetic[i];
+    if (m.kind[i] == BodyKind::dynamic) {
+      gravity += m.mass[i] * m.gravity * (s.position[i].z() - m.initial_position[i].z());
+      if (water) {
+        buoyancy += w.buoyancy_potential[i];
+        drag -= dt * (w.drag_force[i].dot(w.velocity_mid[i]) + w.drag_torque[i].dot(w.angular_velocity_mid[i]));
+      }
+      if (has_external) external += dt * s.external_force[i].dot(w.velocity_mid[i]);
+    } else if (m.kind[i] == BodyKind::driven) {
+      // The boundary holds the body's velocity against the forces on it.
+      driven -= dt * w.force[i].dot(m.drive_velocity);
+    }
+  }
+  e.kinetic = kinetic;
+  e.gravity_potential = m.switches.gravity ? gravity : 0.0;
+  e.buoyancy_potential = water ? buoyancy - m.initial_buoyancy_potential : 0.0;
+  e.drag += drag;
+  e.driven_work += driven;
+  e.external_work += external;
+
+  double beam_elastic = 0.0, cohesive_elastic = 0.0, damping = 0.0, fracture = 0.0;
+  const int nb = m.beam_count();
+  for (int k = 0; k < nb; ++k) {
+    if (s.bond[k] == BondState::broken && w.beam_fracture[k] == 0.0) continue;
+    const int a = m.beams[k].a, b = m.beams[k].b;
+    const auto& d = w.beam_damping_slot[k];
+    damping -= dt * (d[0].dot(w.velocity_mid[b] - w.velocity_mid[a]) + d[1].dot(w.angular_velocity_mid[a]) +
+                     d[2].dot(w.angular_velocity_mid[b]));
+    if (s.bond[k] == BondState::intact)
+      beam_elastic += w.beam_energy[k];
+    else
+      cohesive_elastic += w.beam_energy[k];
+    fracture += w.beam_fracture[k];
+  }
+  e.beam_elastic = beam_elastic;
+  e.cohesive_elastic = cohesive_elastic;
+  e.beam_damping += damping;
+  e.fracture += fracture;
+  s.broken_beams += w.failures_this_step;
+
+  const double stored = e.kinetic + e.gravity_potential + e.buoyancy_potential + e.beam_elastic +
+                        e.cohesive_elastic + e.contact_elastic;
+  const double dissipated = e.beam_damping + e.fracture + e.drag + e.contact_damping + e.contact_plastic + e.friction;
+  e.residual = e.driven_work + e.external_work - (stored + dissipated);
+}
+
+}  // namespace ice

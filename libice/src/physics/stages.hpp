@@ -1,0 +1,22 @@
+// The physics stages called by step() in order (src/step.cpp). Each is a
+// function in its own file; each writes per-body or per-beam slots only, so
+// results do not depend on the thread count.
+#pragma once
+#include "ice/step.hpp"
+
+// 1 once the contact engineer's broad_phase, contact_forces,
+// gather_contacts and contact_time_step_limit are defined (ice/contact.hpp).
+#define ICE_HAVE_CONTACT 1
+
+namespace ice {
+
+void drive_bodies(const Model& m, State& s, Workspace& w);      // drive.cpp
+void beam_forces(const Model& m, State& s, Workspace& w);      // beam.cpp (intact beams, failure check)
+void cohesive_links(const Model& m, State& s, Workspace& w);   // cohesive.cpp (failed beams, softening)
+void water_forces(const Model& m, State& s, Workspace& w);      // water.cpp
+void gravity_forces(const Model& m, State& s, Workspace& w);    // gravity.cpp
+void gather_forces(const Model& m, State& s, Workspace& w);     // gather.cpp (contacts via gather_contacts)
+void integrate_bodies(const Model& m, State& s, Workspace& w);  // integrate.cpp
+void record_energy(const Model& m, State& s, Workspace& w);     // record.cpp
+
+}  // namespace ice

@@ -1,0 +1,78 @@
+// One explicit time step: the stages in a fixed order (DESIGN.md, "The
+// step"). Switched-off stages are not called at all.
+#include <chrono>
+
+#include "ice/contact.hpp"
+#include "ice/step.hpp"
+#include "physics/stages.hpp"
+
+namespace ice {
+
+const char* stage_name(int stage) {
+  static const char* names[stage_count] = {"drive", "broadphase", "beams", "cohesive", "contact",
+                                           "water", "gravity", "gather", "integrate", "record"};
+  return stage >= 0 && stage < stage_count ? names[stage] : "?";
+}
+
+void Workspace::resize(const Model& m) {
+  const std::size_t n = m.body_count(), nb = m.beam_count();
+  force.assign(n, Vec3::Zero());
+  torque.assign(n, Vec3::Zero());
+  beam_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  beam_damping_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  beam_energy.assign(nb, 0.0);
+  beam_fracture.assign(nb, 0.0);
+  rotation.assign(n, Mat3::Identity());
+  water_force.assign(n, Vec3::Zero());
+  water_torque.assign(n, Vec3::Zero());
+  drag_force.assign(n, Vec3::Zero());
+  drag_torque.assign(n, Vec3::Zero());
+  buoyancy_potential.assign(n, 0.0);
+  velocity_mid.assign(n, Vec3::Zero());
+  angular_velocity_mid.assign(n, Vec3::Zero());
+  kinetic.assign(n, 0.0);
+  failures_this_step = 0;
+}
+
+namespace {
+
+template <class F>
+inline void run_stage(Workspace& w, int stage, F&& f) {
+  if (!w.profile) {
+    f();
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  w.stage_seconds[stage] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void step(const Model& m, State& s, Workspace& w) {
+  if (w.force.size() != static_cast<std::size_t>(m.body_count()) ||
+      w.beam_slot.size() != static_cast<std::size_t>(m.beam_count()))
+    w.resize(m);
+  if (!(m.dt > 0.0)) throw Error("step: the model's time step dt must be > 0");
+  const bool water = m.switches.water && m.water.enabled;
+  w.failures_this_step = 0;
+  run_stage(w, stage_drive, [&] { drive_bodies(m, s, w); });
+#if ICE_HAVE_CONTACT
+  if (m.switches.contact) run_stage(w, stage_broadphase, [&] { broad_phase(m, s, w); });
+#endif
+  if (m.beam_count() > 0) {
+    run_stage(w, stage_beams, [&] { beam_forces(m, s, w); });
+    if (m.switches.fracture) run_stage(w, stage_cohesive, [&] { cohesive_links(m, s, w); });
+  }
+#if ICE_HAVE_CONTACT
+  if (m.switches.contact) run_stage(w, stage_contact, [&] { contact_forces(m, s, w); });
+#endif
+  if (water) run_stage(w, stage_water, [&] { water_forces(m, s, w); });
+  run_stage(w, stage_gravity, [&] { gravity_forces(m, s, w); });
+  run_stage(w, stage_gather, [&] { gather_forces(m, s, w); });
+  run_stage(w, stage_integrate, [&] { integrate_bodies(m, s, w); });
+  run_stage(w, stage_record, [&] { record_energy(m, s, w); });
+  check_finite(m, s, w);
+}
+
+}  // namespace ice
