@@ -32,16 +32,20 @@ struct Tessellation {
 
 // Clip every Voronoi cell to the region (in parallel; errors are reported
 // for the lowest cell index so the message does not depend on threads).
-std::vector<std::vector<CellPolygon>> clip_all(const Region& region, const std::vector<CellPolygon>& cells) {
-  const int n = static_cast<int>(cells.size());
+std::vector<std::vector<CellPolygon>> clip_all(const Region& region, const VoronoiDiagram& vd, int n) {
   std::vector<std::vector<CellPolygon>> parts(static_cast<size_t>(n));
   std::vector<std::string> errors(static_cast<size_t>(n));
-#pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) {
-    try {
-      parts[static_cast<size_t>(i)] = region.clip_cell(cells[static_cast<size_t>(i)]);
-    } catch (const std::exception& e) {
-      errors[static_cast<size_t>(i)] = e.what();
+#pragma omp parallel
+  {
+    CellPolygon cell;
+#pragma omp for schedule(dynamic, 256)
+    for (int i = 0; i < n; ++i) {
+      try {
+        vd.cell(i, cell);
+        parts[static_cast<size_t>(i)] = region.clip_cell(cell);
+      } catch (const std::exception& e) {
+        errors[static_cast<size_t>(i)] = e.what();
+      }
     }
   }
   for (const auto& e : errors)
@@ -111,42 +115,62 @@ std::vector<Vec2> stratified_generators(const Region& region, int n, double l, s
 // |p - g_i|^2, its gradient dF/dg_i = 2 m_i (g_i - c_i) and the Lloyd
 // displacements c_i - g_i.
 struct Evaluation {
-  std::vector<std::vector<CellPolygon>> parts;
   std::vector<Vec2> lloyd;  // c_i - g_i
   std::vector<double> mass; // cell areas m_i
   double energy = 0.0;
   double max_move = 0.0;
 };
 
-Evaluation evaluate(const Region& region, const std::vector<Vec2>& g) {
+struct Moments {
+  double area = 0.0, second = 0.0;
+  Vec2 first = Vec2::Zero();
+  void add(const std::vector<Vec2>& v, const Vec2& g) {
+    const AreaMoment m = area_moment(v);
+    area += m.area;
+    first += m.first;
+    // Polar second moment about the generator.
+    const size_t k = v.size();
+    for (size_t a = 0; a < k; ++a) {
+      const Vec2 u = v[a] - g, w = v[(a + 1) % k] - g;
+      second += cross(u, w) * (u.squaredNorm() + u.dot(w) + w.squaredNorm()) / 12.0;
+    }
+  }
+};
+
+// Cells are built and reduced to their moments in place (no per-cell
+// storage); only cells near the boundary are clipped.
+Evaluation evaluate(const Region& region, VoronoiDiagram& vd, const std::vector<Vec2>& g) {
+  vd.build(g);
   Evaluation e;
-  e.parts = clip_all(region, voronoi_cells(g, region.box()));
   const int n = static_cast<int>(g.size());
   e.lloyd.resize(static_cast<size_t>(n));
   e.mass.resize(static_cast<size_t>(n));
   std::vector<double> energy(static_cast<size_t>(n));
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 gi = g[static_cast<size_t>(i)];
-    double area = 0.0, second = 0.0;
-    Vec2 first = Vec2::Zero();
-    for (const auto& p : e.parts[static_cast<size_t>(i)]) {
-      const AreaMoment m = area_moment(p.v);
-      area += m.area;
-      first += m.first;
-      // Polar second moment about the generator.
-      const size_t k = p.v.size();
-      for (size_t a = 0; a < k; ++a) {
-        const Vec2 u = p.v[a] - gi, w = p.v[(a + 1) % k] - gi;
-        second += cross(u, w) * (u.squaredNorm() + u.dot(w) + w.squaredNorm()) / 12.0;
+  std::vector<std::string> errors(static_cast<size_t>(n));
+#pragma omp parallel
+  {
+    CellPolygon cell;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 gi = g[static_cast<size_t>(i)];
+      Moments m;
+      try {
+        vd.cell(i, cell);
+        if (!region.near_boundary(box_of(cell.v))) m.add(cell.v, gi);
+        else
+          for (const auto& p : region.clip_cell(cell)) m.add(p.v, gi);
+      } catch (const std::exception& ex) {
+        errors[static_cast<size_t>(i)] = ex.what();
       }
+      e.mass[static_cast<size_t>(i)] = m.area;
+      e.lloyd[static_cast<size_t>(i)] = m.area > 0 ? Vec2(m.first / m.area - gi) : Vec2::Zero();
+      energy[static_cast<size_t>(i)] = m.second;
     }
-    e.mass[static_cast<size_t>(i)] = area;
-    e.lloyd[static_cast<size_t>(i)] = area > 0 ? Vec2(first / area - gi) : Vec2::Zero();
-    energy[static_cast<size_t>(i)] = second;
   }
+  for (const auto& err : errors)
+    if (!err.empty()) throw Error(err);
   for (int i = 0; i < n; ++i) {
-    if (e.parts[static_cast<size_t>(i)].empty() || !(e.mass[static_cast<size_t>(i)] > 0))
+    if (!(e.mass[static_cast<size_t>(i)] > 0))
       throw Error("an element generator left the outline (internal meshing failure)");
     e.energy += energy[static_cast<size_t>(i)];
     e.max_move = std::max(e.max_move, e.lloyd[static_cast<size_t>(i)].norm());
@@ -174,7 +198,8 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
   constexpr int memory = 8;
   std::vector<std::vector<Vec2>> S, Y;
   std::vector<double> rho;
-  Evaluation e = evaluate(region, x);
+  VoronoiDiagram vd(region.box());
+  Evaluation e = evaluate(region, vd, x);
   auto gradient = [&](const Evaluation& ev) {
     std::vector<Vec2> g(n);
     for (size_t i = 0; i < n; ++i) g[i] = -2.0 * ev.mass[i] * ev.lloyd[i];
@@ -216,7 +241,7 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
       }
       if (!inside) continue;
       try {
-        en = evaluate(region, xn);
+        en = evaluate(region, vd, xn);
       } catch (const Error&) {
         continue;
       }
@@ -225,7 +250,7 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
     if (!accepted) {  // fall back to a plain Lloyd step (always inside for convex cells)
       S.clear(), Y.clear(), rho.clear();
       for (size_t i = 0; i < n; ++i) xn[i] = x[i] + e.lloyd[i];
-      en = evaluate(region, xn);
+      en = evaluate(region, vd, xn);
     }
     std::vector<Vec2> gn = gradient(en);
     std::vector<Vec2> s(n), y(n);
@@ -240,8 +265,9 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
     grad = std::move(gn);
     ++it;
   }
+  vd.build(x);
+  t.parts = clip_all(region, vd, static_cast<int>(n));
   t.generators = std::move(x);
-  t.parts = std::move(e.parts);
   t.iterations = it;
   t.final_move = e.max_move;
   return t;

@@ -136,6 +136,17 @@ std::vector<int> Region::candidates(const Box& b) const {
   return out;
 }
 
+bool Region::near_boundary(const Box& b) const {
+  auto clampi = [&](double t) { return std::clamp(static_cast<int>(std::floor(t)), 0, grid_ - 1); };
+  const int x0 = clampi((b.lo.x() - box_.lo.x()) / cell_size_.x()), x1 = clampi((b.hi.x() - box_.lo.x()) / cell_size_.x());
+  const int y0 = clampi((b.lo.y() - box_.lo.y()) / cell_size_.y()), y1 = clampi((b.hi.y() - box_.lo.y()) / cell_size_.y());
+  for (int i = x0; i <= x1; ++i)
+    for (int j = y0; j <= y1; ++j)
+      for (int s : buckets_[static_cast<size_t>(i * grid_ + j)])
+        if (segments_[s].box.overlaps(b)) return true;
+  return false;
+}
+
 bool Region::contains(const Vec2& p) const {
   auto inside = [&](const std::vector<Vec2>& v) {
     bool in = false;

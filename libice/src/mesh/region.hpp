@@ -38,6 +38,9 @@ class Region {
   // becomes the polygon inscribed through those points). Throws ice::Error
   // when a cell meets a hole more than once (elements too large for the hole).
   std::vector<CellPolygon> clip_cell(const CellPolygon& cell) const;
+  // False when no boundary segment comes near the box: a cell with this box
+  // lies wholly inside one convex piece and needs no clipping.
+  bool near_boundary(const Box& b) const;
 
   // Area and centroid of (convex polygon) ∩ region with the given holes, for any
   // position of the polygon (no shortcuts).
