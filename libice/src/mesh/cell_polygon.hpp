@@ -3,11 +3,20 @@
 // convex decomposition), and half-plane clipping that keeps those labels.
 // Private to ice_mesh.
 #pragma once
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "ice/types.hpp"
 
 namespace ice::mesh_detail {
+
+// A number for an error message, shortest readable form (0.045, not 0.045000).
+inline std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 // Edge labels: >= 0 is the generator on the other side of a Voronoi edge.
 namespace label {

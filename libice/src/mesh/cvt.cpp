@@ -278,7 +278,7 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
 SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
   validate_outline(outline);
   if (!(opt.thickness > 0) || !std::isfinite(opt.thickness))
-    throw Error("thickness must be positive (got " + std::to_string(opt.thickness) + " m)");
+    throw Error("thickness must be positive (got " + num(opt.thickness) + " m)");
   if (!(opt.lloyd_tolerance > 0)) throw Error("Lloyd tolerance must be positive");
   if (opt.lloyd_max_iterations < 0) throw Error("Lloyd iteration limit must not be negative");
   for (const auto& [name, predicate] : opt.regions) {
@@ -289,8 +289,8 @@ SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
   const double area = region.area();
   const Vec2 extent = region.box().hi - region.box().lo;
   if (opt.thickness >= std::min(extent.x(), extent.y()))
-    throw Error("thickness " + std::to_string(opt.thickness) + " m is not smaller than the sheet (" +
-                std::to_string(std::min(extent.x(), extent.y())) + " m across)");
+    throw Error("thickness " + num(opt.thickness) + " m is not smaller than the sheet (" +
+                num(std::min(extent.x(), extent.y())) + " m across)");
 
   int n = 0;
   if (opt.elements != 0) {
@@ -298,10 +298,10 @@ SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
     n = opt.elements;
   } else if (opt.element_size != 0) {
     if (!(opt.element_size > 0) || !std::isfinite(opt.element_size))
-      throw Error("element size must be positive (got " + std::to_string(opt.element_size) + " m)");
+      throw Error("element size must be positive (got " + num(opt.element_size) + " m)");
     const double nn = std::round(area / (opt.element_size * opt.element_size));
-    if (nn < 2) throw Error("element size " + std::to_string(opt.element_size) + " m gives fewer than 2 elements");
-    if (nn > 1e8) throw Error("element size " + std::to_string(opt.element_size) + " m gives more than 1e8 elements");
+    if (nn < 2) throw Error("element size " + num(opt.element_size) + " m gives fewer than 2 elements");
+    if (nn > 1e8) throw Error("element size " + num(opt.element_size) + " m gives more than 1e8 elements");
     n = static_cast<int>(nn);
   } else {
     throw Error("give either the number of elements or the element size");

@@ -65,7 +65,7 @@ std::string xdmf_text(const SheetMesh& m, const std::string& h5name, size_t topo
     x << "      </Attribute>\n";
   };
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
-  x << "    <!-- Plan view at z = 0: cells as polygons (the prisms span z = 0 .. " << exact(m.thickness)
+  x << "    <!-- Plan view at z = 0: cells as polygons (the prisms span z = 0 .. " << mesh_detail::num(m.thickness)
     << " m), beams as lines between cell centroids. -->\n";
   x << "    <Grid Name=\"cells\" GridType=\"Uniform\">\n";
   x << "      <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << n << "\">\n";

@@ -12,11 +12,12 @@
 namespace ice {
 
 using mesh_detail::cross;
+using mesh_detail::num;
 using mesh_detail::signed_area;
 
 Outline rect_outline(double width, double length) {
-  if (!(width > 0) || !std::isfinite(width)) throw Error("sheet width must be positive (got " + std::to_string(width) + " m)");
-  if (!(length > 0) || !std::isfinite(length)) throw Error("sheet length must be positive (got " + std::to_string(length) + " m)");
+  if (!(width > 0) || !std::isfinite(width)) throw Error("sheet width must be positive (got " + num(width) + " m)");
+  if (!(length > 0) || !std::isfinite(length)) throw Error("sheet length must be positive (got " + num(length) + " m)");
   Outline o;
   o.outer = {Vec2(0, -width / 2), Vec2(length, -width / 2), Vec2(length, width / 2), Vec2(0, width / 2)};
   return o;
@@ -33,7 +34,7 @@ static std::vector<Vec2> circle(double r, int segments, bool ccw) {
 }
 
 Outline disc_outline(double radius, int segments) {
-  if (!(radius > 0) || !std::isfinite(radius)) throw Error("disc radius must be positive (got " + std::to_string(radius) + " m)");
+  if (!(radius > 0) || !std::isfinite(radius)) throw Error("disc radius must be positive (got " + num(radius) + " m)");
   if (segments < 8) throw Error("a disc needs at least 8 segments");
   Outline o;
   o.outer = circle(radius, segments, true);
@@ -42,7 +43,7 @@ Outline disc_outline(double radius, int segments) {
 
 Outline ring_outline(double inner_radius, double outer_radius, int segments) {
   if (!(inner_radius > 0) || !std::isfinite(inner_radius))
-    throw Error("ring inner radius must be positive (got " + std::to_string(inner_radius) + " m)");
+    throw Error("ring inner radius must be positive (got " + num(inner_radius) + " m)");
   if (!(outer_radius > inner_radius) || !std::isfinite(outer_radius))
     throw Error("ring outer radius must be larger than the inner radius");
   if (segments < 8) throw Error("a ring needs at least 8 segments");
