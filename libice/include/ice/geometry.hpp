@@ -84,7 +84,8 @@ ClippedVolume clipped_volume(const ConvexPolyhedron& p, const Plane& h);
 // pair's size and position scale) with the same outward normal are counted
 // once, on A. Coplanar faces with opposite normals mean the bodies only
 // touch: empty overlap. Identical bodies give V = |A| and S_A = 0.
-// No heap allocation for polyhedra up to 64 vertices and 64 faces.
+// No heap allocation for polyhedra of up to 64 vertices and 64 faces with
+// vertices x faces <= 1024 (larger ones take a general path, same result).
 struct Overlap {
   double volume = 0.0;
   Vec3 centroid = Vec3::Zero();
@@ -93,5 +94,11 @@ struct Overlap {
   bool empty() const { return volume <= 0.0; }
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
+
+namespace detail {
+// intersect() forced through its general (heap) path; for tests that check
+// both paths give identical bits.
+Overlap intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
+}  // namespace detail
 
 }  // namespace ice

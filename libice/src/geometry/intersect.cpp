@@ -2,12 +2,20 @@
 // needs (volume, centroid, area vector on A). The surface of A n B is made of
 // the faces of A clipped by B's planes and the faces of B clipped by A's
 // planes; volume and centroid follow from the divergence theorem over these
-// polygons, so no topology is ever built and nothing is allocated for
-// polyhedra up to kMax vertices and faces. See docs/theory.md, Geometry.
+// polygons, so no topology is ever built. See docs/theory.md, Geometry.
+//
+// Two implementations that take identical decisions in the identical order
+// (so they give identical bits): a fast one for bodies of at most 64 faces
+// and 64 vertices (faces x vertices <= 1024), with per-vertex bit masks of plane sides and everything on
+// the stack, and a general one with heap tables for larger bodies.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "geometry/polygon.hpp"
 #include "ice/geometry.hpp"
@@ -16,27 +24,28 @@ namespace ice {
 
 namespace {
 
-// Stack workspace limits: faces per body and entries per distance table.
-constexpr int kMax = 64;
-constexpr size_t kMaxEntries = 2048;
+// Fast path limits: faces (the mask width) and vertices per body, and
+// entries of each vertex-to-plane distance table.
+constexpr size_t kMaxFaces = 64;
+constexpr size_t kMaxEntries = 1024;
 
-// Relative tolerances of the coplanar-face rule: faces whose planes agree in
-// direction to kParallel (sine of the angle) and whose vertices lie within
-// kCoplanar x (size + position scale) of the other plane are one plane.
+// Relative tolerances of the coplanar-face rule: a face of A and a face of B
+// are one plane when their normals agree to kParallel (sine of the angle)
+// and all vertices of one of the two faces lie within kCoplanar x (size +
+// position scale of the pair) of the other's plane.
 constexpr double kParallel = 1e-9;
 constexpr double kCoplanar = 1e-12;
 
-enum : int8_t { kNone = 0, kSame = 1, kOpposite = -1 };
+enum class Rule { none, same, opposite };
 
-struct Workspace {
-  double* d_ab;   // distances of A's vertices to B's planes, [plane of B][vertex of A]
-  double* d_ba;   // distances of B's vertices to A's planes, [plane of A][vertex of B]
-  int8_t* pair;   // coplanar rule per (face of A, face of B)
-  int* cuts;      // scratch list of cutting planes for one face
-};
+Rule parallel_rule(const Plane& pa, const Plane& pb) {
+  const double c = pa.normal.dot(pb.normal);
+  if (std::abs(c) < 0.5 || pa.normal.cross(pb.normal).squaredNorm() > kParallel * kParallel) return Rule::none;
+  return c > 0.0 ? Rule::same : Rule::opposite;
+}
 
+// True when all of q's vertices lie on or outside one of p's planes.
 bool separated_by_planes(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
-  // True when all of q's vertices lie on or outside one of p's planes.
   for (const Plane& pl : p.planes) {
     bool all_out = true;
     for (const Vec3& v : q.vertices)
@@ -49,153 +58,254 @@ bool separated_by_planes(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
   return false;
 }
 
-void fill_distances(const ConvexPolyhedron& p, const ConvexPolyhedron& q, double* d) {
-  // d[j * nq + v] = distance of q's vertex v to p's plane j.
-  const size_t nq = q.vertices.size();
-  for (size_t j = 0; j < p.planes.size(); ++j) {
-    const Vec3 n = p.planes[j].normal;
-    const double off = p.planes[j].offset;
-    double* row = d + j * nq;
-    for (size_t v = 0; v < nq; ++v) row[v] = n.dot(q.vertices[v]) - off;
+struct Accumulator {
+  Vec3 o;  // reference point of the divergence sums, near the overlap
+  detail::PolygonScratch scratch;
+  detail::VolumeSums sums;
+  Vec3 area_vector = Vec3::Zero();
+};
+
+// Clips face f of p by the planes of q that next_cut() yields (ncut of
+// them) and adds the piece. The first cut uses precomputed distances of p's
+// vertices, first[v * stride]; later cuts act on new vertices.
+template <class NextCut>
+void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, const double* first, size_t stride,
+                  int ncut, NextCut next_cut, bool p_is_a, Accumulator& acc) {
+  const auto& loop = p.faces[f];
+  const int n = static_cast<int>(loop.size());
+  Vec3* poly = acc.scratch.points(0, n);
+  for (int k = 0; k < n; ++k) poly[k] = p.vertices[loop[k]];
+  int m = n, which = 0;
+  for (int c = 0; c < ncut && m >= 3; ++c) {
+    const Plane& pl = q.planes[next_cut()];
+    double* d = acc.scratch.distances(m);
+    if (c == 0) {
+      for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
+    } else {
+      for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
+    }
+    Vec3* out = acc.scratch.points(1 - which, 2 * m);
+    m = detail::clip_polygon(poly, d, m, out);
+    poly = out;
+    which = 1 - which;
+  }
+  if (m < 3) return;
+  const Plane& own = p.planes[f];
+  const detail::FaceSums fs = detail::face_sums(poly, m, own.normal, acc.o);
+  acc.sums.add(fs, own.offset - own.normal.dot(acc.o));
+  if (p_is_a) acc.area_vector += fs.area * own.normal;
+}
+
+Overlap finish(const Accumulator& acc) {
+  Overlap r;
+  if (!(acc.sums.volume > 0.0) || !std::isfinite(acc.sums.volume)) return r;
+  r.volume = acc.sums.volume;
+  r.centroid = acc.o + acc.sums.moment / acc.sums.volume;
+  r.area_vector_a = acc.area_vector;
+  r.area = acc.area_vector.norm();
+  return r;
+}
+
+// ---- fast path: at most 64 faces and 64 vertices per body -----------------
+
+struct SideMasks {
+  // Per vertex of p, bit j for plane j of q: outside (d > 0), not inside
+  // (d >= 0), within eps of the plane.
+  uint64_t out[kMaxFaces], nonneg[kMaxFaces], near[kMaxFaces];
+  // Per face of p: OR of out, AND of nonneg, AND of near over its vertices.
+  uint64_t face_out[kMaxFaces], face_nonneg[kMaxFaces], face_near[kMaxFaces];
+  uint64_t same[kMaxFaces];  // coplanar-same planes of q, per face of p
+  double d[kMaxEntries];     // d[v * nq + j], vertex-major
+};
+
+// Bits of the sign tests of d[0..n) (n <= 64): d > 0, d >= 0, |d| <= eps.
+inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_t& nonneg, uint64_t& near) {
+  out = nonneg = near = 0;
+  int j = 0;
+#if defined(__AVX2__)
+  const __m256d zero = _mm256_setzero_pd(), e = _mm256_set1_pd(eps);
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+  for (; j + 4 <= n; j += 4) {
+    const __m256d x = _mm256_loadu_pd(d + j);
+    out |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GT_OQ))) << j;
+    nonneg |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GE_OQ))) << j;
+    near |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(x, abs_mask), e, _CMP_LE_OQ))) << j;
+  }
+#endif
+  for (; j < n; ++j) {
+    out |= uint64_t{d[j] > 0.0} << j;
+    nonneg |= uint64_t{d[j] >= 0.0} << j;
+    near |= uint64_t{std::abs(d[j]) <= eps} << j;
   }
 }
 
-double max_abs_on_face(const std::vector<int>& loop, const double* row) {
-  double m = 0.0;
-  for (int v : loop) m = std::max(m, std::abs(row[v]));
-  return m;
+void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, double eps, SideMasks& s) {
+  const int np = static_cast<int>(p.vertices.size()), nq = static_cast<int>(q.planes.size());
+  for (int v = 0; v < np; ++v) {
+    const Vec3 x = p.vertices[v];
+    double* dv = s.d + static_cast<size_t>(v) * nq;
+    for (int j = 0; j < nq; ++j) dv[j] = q.planes[j].signed_distance(x);
+    sign_bits(dv, nq, eps, s.out[v], s.nonneg[v], s.near[v]);
+  }
+  const int nf = static_cast<int>(p.faces.size());
+  for (int f = 0; f < nf; ++f) {
+    uint64_t out = 0, nonneg = ~uint64_t{0}, near = ~uint64_t{0};
+    for (int v : p.faces[f]) {
+      out |= s.out[v];
+      nonneg &= s.nonneg[v];
+      near &= s.near[v];
+    }
+    s.face_out[f] = out;
+    s.face_nonneg[f] = nonneg;
+    s.face_near[f] = near;
+    s.same[f] = 0;
+  }
 }
 
-// Clips every face of p by the planes of q that cut it and adds the pieces
-// to the sums. d_pq: distances of p's vertices to q's planes. When
-// p_is_a, the pieces also make S_A and coplanar-same planes of q are not
-// applied; otherwise faces of p in a coplanar-same pair are dropped (they
-// are counted on A).
-void add_clipped_faces(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const double* d_pq,
-                       const int8_t* pair, bool p_is_a, int* cuts, const Vec3& o,
-                       detail::PolygonScratch& scratch, detail::VolumeSums& sums, Vec3& area_vector) {
-  const int np = static_cast<int>(p.vertices.size());
-  const int nfp = static_cast<int>(p.faces.size());
-  const int nfq = static_cast<int>(q.planes.size());
-  for (int f = 0; f < nfp; ++f) {
+void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const SideMasks& s, bool p_is_a,
+                     Accumulator& acc) {
+  const int nf = static_cast<int>(p.faces.size());
+  const size_t nq = q.planes.size();
+  for (int f = 0; f < nf; ++f) {
+    uint64_t cuts = s.face_out[f], gone = s.face_nonneg[f];
+    if (p_is_a) {  // coplanar-same planes of B do not cut A's face
+      cuts &= ~s.same[f];
+      gone &= ~s.same[f];
+    } else if (s.same[f]) {
+      continue;  // the face is counted on A
+    }
+    if (gone) continue;  // wholly outside (or on) some plane of q
+    const int ncut = std::popcount(cuts);
+    const double* first = ncut ? s.d + std::countr_zero(cuts) : nullptr;
+    auto next_cut = [&cuts]() {
+      const int j = std::countr_zero(cuts);
+      cuts &= cuts - 1;
+      return j;
+    };
+    clip_and_add(p, f, q, first, nq, ncut, next_cut, p_is_a, acc);
+  }
+}
+
+Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o) {
+  SideMasks ma, mb;  // a against b's planes, b against a's planes
+  classify(a, b, eps, ma);
+  classify(b, a, eps, mb);
+  // Coplanar pairs: face i of A near plane j of B, or face j of B near plane i of A.
+  const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
+  for (int i = 0; i < nfa; ++i)
+    for (uint64_t bits = ma.face_near[i]; bits; bits &= bits - 1) {
+      const int j = std::countr_zero(bits);
+      const Rule r = parallel_rule(a.planes[i], b.planes[j]);
+      if (r == Rule::opposite) return {};  // touching face to face: A n B lies in the plane
+      if (r == Rule::same) ma.same[i] |= uint64_t{1} << j, mb.same[j] |= uint64_t{1} << i;
+    }
+  for (int j = 0; j < nfb; ++j)
+    for (uint64_t bits = mb.face_near[j]; bits; bits &= bits - 1) {
+      const int i = std::countr_zero(bits);
+      const Rule r = parallel_rule(a.planes[i], b.planes[j]);
+      if (r == Rule::opposite) return {};
+      if (r == Rule::same) ma.same[i] |= uint64_t{1} << j, mb.same[j] |= uint64_t{1} << i;
+    }
+  Accumulator acc;
+  acc.o = o;
+  add_faces_small(a, b, ma, true, acc);
+  add_faces_small(b, a, mb, false, acc);
+  return finish(acc);
+}
+
+// ---- general path: any size, heap tables ----------------------------------
+
+// d[j * np + v]: distance of p's vertex v to q's plane j.
+std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
+  const size_t np = p.vertices.size();
+  std::vector<double> d(q.planes.size() * np);
+  for (size_t j = 0; j < q.planes.size(); ++j)
+    for (size_t v = 0; v < np; ++v) d[j * np + v] = q.planes[j].signed_distance(p.vertices[v]);
+  return d;
+}
+
+bool face_near(const std::vector<int>& loop, const double* row, double eps) {
+  for (int v : loop)
+    if (!(std::abs(row[v]) <= eps)) return false;
+  return true;
+}
+
+// same(f, j): face f of p and plane j of q form a coplanar-same pair.
+template <class Same>
+void add_faces_general(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const std::vector<double>& d,
+                       Same same, bool p_is_a, Accumulator& acc) {
+  const size_t np = p.vertices.size();
+  const int nf = static_cast<int>(p.faces.size()), nq = static_cast<int>(q.planes.size());
+  std::vector<int> cuts(nq);
+  for (int f = 0; f < nf; ++f) {
     const auto& loop = p.faces[f];
-    const int n = static_cast<int>(loop.size());
     int ncut = 0;
     bool gone = false;
-    for (int j = 0; j < nfq; ++j) {
-      const int8_t rule = p_is_a ? pair[f * nfq + j] : pair[j * nfp + f];
-      if (rule == kSame) {
-        if (p_is_a) continue;
-        gone = true;
-        break;
+    for (int j = 0; j < nq && !gone; ++j) {
+      if (same(f, j)) {
+        if (!p_is_a) gone = true;
+        continue;
       }
-      const double* row = d_pq + static_cast<size_t>(j) * np;
+      const double* row = d.data() + j * np;
       double mn = INFINITY, mx = -INFINITY;
       for (int v : loop) {
         mn = std::min(mn, row[v]);
         mx = std::max(mx, row[v]);
       }
-      if (mn >= 0.0) {  // wholly outside (or on) this plane
-        gone = true;
-        break;
-      }
-      if (mx > 0.0) cuts[ncut++] = j;
+      if (mn >= 0.0) gone = true;
+      else if (mx > 0.0) cuts[ncut++] = j;
     }
     if (gone) continue;
-
-    Vec3* poly = scratch.points(0, n);
-    for (int k = 0; k < n; ++k) poly[k] = p.vertices[loop[k]];
-    int m = n, which = 0;
-    for (int c = 0; c < ncut && m >= 3; ++c) {
-      const Plane& pl = q.planes[cuts[c]];
-      double* d = scratch.distances(m);
-      if (c == 0) {
-        const double* row = d_pq + static_cast<size_t>(cuts[0]) * np;
-        for (int k = 0; k < n; ++k) d[k] = row[loop[k]];
-      } else {
-        for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
-      }
-      Vec3* out = scratch.points(1 - which, 2 * m);
-      m = detail::clip_polygon(poly, d, m, out);
-      poly = out;
-      which = 1 - which;
-    }
-    if (m < 3) continue;
-    const Plane& own = p.planes[f];
-    const detail::FaceSums fs = detail::face_sums(poly, m, own.normal, o);
-    sums.add(fs, own.offset - own.normal.dot(o));
-    if (p_is_a) area_vector += fs.area * own.normal;
+    const double* first = ncut ? d.data() + cuts[0] * np : nullptr;
+    int next = 0;
+    clip_and_add(p, f, q, first, 1, ncut, [&]() { return cuts[next++]; }, p_is_a, acc);
   }
 }
 
-Overlap intersect_with(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
-                       const BoundingSphere& sb, Workspace& w) {
-  const int nva = static_cast<int>(a.vertices.size()), nvb = static_cast<int>(b.vertices.size());
+Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o) {
+  const std::vector<double> d_ab = distance_table(a, b), d_ba = distance_table(b, a);
+  const size_t nva = a.vertices.size(), nvb = b.vertices.size();
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
-  fill_distances(b, a, w.d_ab);
-  fill_distances(a, b, w.d_ba);
-
-  // Coplanar face pairs, decided once per pair so that both sides agree.
-  const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
-  const double eps = kCoplanar * scale;
-  for (int i = 0; i < nfa; ++i) {
-    const Vec3& ni = a.planes[i].normal;
+  std::vector<char> same(static_cast<size_t>(nfa) * nfb, 0);
+  for (int i = 0; i < nfa; ++i)
     for (int j = 0; j < nfb; ++j) {
-      int8_t rule = kNone;
-      const Vec3& nj = b.planes[j].normal;
-      const double c = ni.dot(nj);
-      if (std::abs(c) > 0.5 && ni.cross(nj).squaredNorm() <= kParallel * kParallel) {
-        const bool near = max_abs_on_face(a.faces[i], w.d_ab + static_cast<size_t>(j) * nva) <= eps ||
-                          max_abs_on_face(b.faces[j], w.d_ba + static_cast<size_t>(i) * nvb) <= eps;
-        if (near) {
-          if (c < 0.0) return {};  // touching face to face: A n B lies in the plane
-          rule = kSame;
-        }
-      }
-      w.pair[i * nfb + j] = rule;
+      if (!face_near(a.faces[i], d_ab.data() + j * nva, eps) && !face_near(b.faces[j], d_ba.data() + i * nvb, eps))
+        continue;
+      const Rule r = parallel_rule(a.planes[i], b.planes[j]);
+      if (r == Rule::opposite) return {};
+      same[static_cast<size_t>(i) * nfb + j] = r == Rule::same;
     }
-  }
-
-  const Vec3 o = 0.5 * (sa.center + sb.center);
-  detail::PolygonScratch scratch;
-  detail::VolumeSums sums;
-  Vec3 area_vector = Vec3::Zero();
-  add_clipped_faces(a, b, w.d_ab, w.pair, true, w.cuts, o, scratch, sums, area_vector);
-  add_clipped_faces(b, a, w.d_ba, w.pair, false, w.cuts, o, scratch, sums, area_vector);
-
-  Overlap r;
-  if (!(sums.volume > 0.0) || !std::isfinite(sums.volume)) return r;
-  r.volume = sums.volume;
-  r.centroid = o + sums.moment / sums.volume;
-  r.area_vector_a = area_vector;
-  r.area = area_vector.norm();
-  return r;
+  Accumulator acc;
+  acc.o = o;
+  add_faces_general(a, b, d_ab, [&](int i, int j) { return same[static_cast<size_t>(i) * nfb + j] != 0; }, true, acc);
+  add_faces_general(b, a, d_ba, [&](int j, int i) { return same[static_cast<size_t>(i) * nfb + j] != 0; }, false, acc);
+  return finish(acc);
 }
 
-}  // namespace
-
-Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
+Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, bool allow_small) {
   if (a.vertices.empty() || b.vertices.empty() || a.faces.empty() || b.faces.empty()) return {};
   const BoundingSphere sa = bounding_sphere(a), sb = bounding_sphere(b);
   const double reach = sa.radius + sb.radius;
   if ((sa.center - sb.center).squaredNorm() > reach * reach) return {};
   if (separated_by_planes(a, b) || separated_by_planes(b, a)) return {};
 
-  const size_t nva = a.vertices.size(), nvb = b.vertices.size();
-  const size_t nfa = a.faces.size(), nfb = b.faces.size();
-  Workspace w;
-  if (nfa <= kMax && nfb <= kMax && nfb * nva <= kMaxEntries && nfa * nvb <= kMaxEntries) {
-    double d_ab[kMaxEntries], d_ba[kMaxEntries];
-    int8_t pair[kMax * kMax];
-    int cuts[kMax];
-    w = {d_ab, d_ba, pair, cuts};
-    return intersect_with(a, b, sa, sb, w);
-  }
-  std::vector<double> d_ab(nfb * nva), d_ba(nfa * nvb);
-  std::vector<int8_t> pair(nfa * nfb);
-  std::vector<int> cuts(std::max(nfa, nfb));
-  w = {d_ab.data(), d_ba.data(), pair.data(), cuts.data()};
-  return intersect_with(a, b, sa, sb, w);
+  const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
+  const double eps = kCoplanar * scale;
+  const Vec3 o = 0.5 * (sa.center + sb.center);
+  const auto small = [](const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
+    return p.faces.size() <= kMaxFaces && p.vertices.size() <= kMaxFaces &&
+           p.vertices.size() * q.planes.size() <= kMaxEntries;
+  };
+  if (allow_small && small(a, b) && small(b, a)) return intersect_small(a, b, eps, o);
+  return intersect_general(a, b, eps, o);
+}
+
+}  // namespace
+
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) { return intersect_dispatch(a, b, true); }
+
+Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
+  return intersect_dispatch(a, b, false);
 }
 
 }  // namespace ice

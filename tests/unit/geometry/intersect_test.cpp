@@ -202,3 +202,45 @@ TEST_CASE("bad input is rejected with a clear message", "[geometry][validate]") 
   CHECK_THROWS_WITH(dented.validate(), Contains("face"));
   CHECK_THROWS_WITH(ConvexPolyhedron{}.validate(), Contains("empty"));
 }
+
+TEST_CASE("fast and general intersection paths give identical bits", "[geometry][intersect]") {
+  std::mt19937_64 rng(17);
+  int overlaps = 0;
+  for (int k = 0; k < 200; ++k) {
+    const auto a = test::random_prism(rng, Vec3::Zero(), 0.05);
+    const auto b = test::random_prism(rng, Vec3(0.4, 0.1, 0.0), 0.3);
+    const auto fast = intersect(a, b);
+    const auto general = detail::intersect_general_path(a, b);
+    CHECK(same_bits(fast, general));
+    overlaps += fast.volume > 0.0;
+  }
+  CHECK(overlaps > 100);
+  // Coplanar and identical cases take the same decisions on both paths.
+  const auto hex = ConvexPolyhedron::prism(test::regular_polygon(6, 0.3), 0.0, 0.045);
+  for (const Vec3& t : {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 0, 0.01), Vec3(0.0, 0.6 * std::sqrt(0.75), 0)}) {
+    const auto b = hex.transformed(Mat3::Identity(), t);
+    CHECK(same_bits(intersect(hex, b), detail::intersect_general_path(hex, b)));
+  }
+}
+
+TEST_CASE("many-sided prisms take the general path and match closed forms", "[geometry][intersect]") {
+  // 100-gon prisms (102 faces): a and its vertical translate c (coplanar
+  // side walls), and b, a turned about z by 0.3 rad and raised.
+  const auto plan = test::regular_polygon(100, 0.5);
+  const auto a = ConvexPolyhedron::prism(plan, 0.0, 1.0);
+  const auto b = a.transformed(Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix(), Vec3(0, 0, 0.25));
+  const double area = 0.5 * 100 * 0.25 * std::sin(2 * pi / 100);
+  const auto c = a.transformed(Mat3::Identity(), Vec3(0, 0, 0.25));
+  const auto o = intersect(a, c);
+  CHECK(o.volume == Approx(area * 0.75).epsilon(1e-12));
+  CHECK((o.centroid - Vec3(0, 0, 0.625)).norm() < 1e-12);
+  CHECK((o.area_vector_a - Vec3(0, 0, area)).norm() < 1e-12);
+  const auto ob = intersect(a, b);
+  // The plan overlap of two 100-gons turned by 0.3 rad (not a multiple of
+  // 2 pi / 100) is a 200-gon between the in- and circumscribed circles.
+  CHECK(ob.volume > 0.75 * pi * std::pow(0.5 * std::cos(pi / 100), 2));
+  CHECK(ob.volume < 0.75 * area);
+  // A box wholly inside the turned 100-gon prism's overlap region.
+  const auto box = ConvexPolyhedron::box(Vec3(-0.2, -0.2, 0.3), Vec3(0.2, 0.2, 0.9));
+  CHECK(intersect(b, box).volume == Approx(0.16 * 0.6).epsilon(1e-12));
+}
