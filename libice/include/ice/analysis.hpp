@@ -78,10 +78,11 @@ FLRecord lowpass(const FLRecord& record, double cutoff);
 // Peak load event: a rise, a maximum and an abrupt drop.
 //  - candidate peak: a local maximum of F (F[i] > F[i-1], F[i] >= F[i+1]);
 //  - peak F must be >= max(min_peak_force, min_peak_fraction * max F);
-//  - drop: the lowest F after the peak within max_drop_time, searching only
-//    until F exceeds the peak again; accepted when
+//  - drop: F must fall to the drop level (1 - min_drop_ratio) F_peak within
+//    max_drop_time after the peak, before it exceeds the peak again;
+//  - end: the lowest F (first one if tied) from that crossing until F climbs
+//    back above the drop level (the next rise) or max_drop_time has passed;
 //    drop_ratio = (F_peak - F_end) / F_peak >= min_drop_ratio;
-//    the end of the event is that lowest sample (first one if tied);
 //  - start: the lowest F between the previous event's end (or the record
 //    start) and the peak (last one if tied), where the rise begins;
 //  - candidates up to the previous event's end belong to that event.

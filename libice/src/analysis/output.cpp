@@ -41,10 +41,11 @@ std::string num(double v) {
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json event_json(std::size_t k, const PeakEvent& e) {
+  // Units in the file's "units" object; icerender reads start/peak/end.time.
   return {{"index", k},
-          {"start", {{"sample", e.start}, {"time_s", e.start_time}, {"L_m", e.start_length}, {"F_N", e.start_force}}},
-          {"peak", {{"sample", e.peak}, {"time_s", e.peak_time}, {"L_m", e.peak_length}, {"F_N", e.peak_force}}},
-          {"end", {{"sample", e.end}, {"time_s", e.end_time}, {"L_m", e.end_length}, {"F_N", e.end_force}}},
+          {"start", {{"sample", e.start}, {"time", e.start_time}, {"L", e.start_length}, {"F", e.start_force}}},
+          {"peak", {{"sample", e.peak}, {"time", e.peak_time}, {"L", e.peak_length}, {"F", e.peak_force}}},
+          {"end", {{"sample", e.end}, {"time", e.end_time}, {"L", e.end_length}, {"F", e.end_force}}},
           {"drop_ratio", e.drop_ratio}};
 }
 
@@ -86,6 +87,7 @@ void write_events_json(const std::string& path, const FLRecord& r, const std::ve
   nlohmann::json j;
   j["format"] = "ice-fdem-events";
   j["structure"] = r.structure;
+  j["units"] = {{"time", "s"}, {"L", "m"}, {"F", "N"}};
   j["thresholds"] = {{"min_peak_fraction", th.min_peak_fraction},
                      {"min_peak_force_N", th.min_peak_force},
                      {"min_drop_ratio", th.min_drop_ratio},

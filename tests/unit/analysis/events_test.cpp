@@ -203,12 +203,16 @@ std::vector<PeakEvent> events_by_direct_scan(const FLRecord& r, const EventThres
   for (std::size_t i = 1; i + 1 < n; ++i) {
     if (have_previous && i <= previous_end) continue;
     if (!(F[i] > F[i - 1] && F[i] >= F[i + 1]) || !(F[i] > 0.0) || F[i] < min_peak) continue;
-    std::size_t low = i;
-    for (std::size_t j = i + 1; j < n && r.time[j] - r.time[i] <= th.max_drop_time; ++j) {
-      if (F[j] > F[i]) break;
-      if (F[j] < F[low]) low = j;
+    const double level = (1.0 - th.min_drop_ratio) * F[i];
+    std::size_t j = i + 1, low = 0;
+    bool crossed = false;
+    for (; j < n && r.time[j] - r.time[i] <= th.max_drop_time; ++j) {
+      if (!crossed && F[j] > F[i]) break;   // a higher peak before the drop
+      if (crossed && F[j] > level) break;   // the next rise
+      if (!crossed && F[j] <= level) crossed = true, low = j;
+      if (crossed && F[j] < F[low]) low = j;
     }
-    if (low == i || (F[i] - F[low]) / F[i] < th.min_drop_ratio) continue;
+    if (!crossed) continue;
     std::size_t start = have_previous ? previous_end : 0;
     for (std::size_t k = start; k <= i; ++k)
       if (F[k] <= F[start]) start = k;

@@ -10,6 +10,7 @@
 
 #include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
+#include "icerender/sequence.hpp"
 #include "unit/io/tiny_model.hpp"
 
 using namespace ice;
@@ -112,8 +113,21 @@ TEST_CASE("icefl job: CSV, statistics, events and plots", "[analysis][run]") {
   CHECK(stats["weight_correlation"].is_null());
   const auto events = nlohmann::json::parse(slurp(dir / "fl.events.json"));
   REQUIRE(events["events"].size() == 3);
-  CHECK(events["events"][2]["peak"]["F_N"].get<double>() == 200.0);
+  CHECK(events["events"][2]["peak"]["F"].get<double>() == 200.0);
+  CHECK(events["events"][2]["peak"]["time"].get<double>() == Approx(0.1 * (41 * 2 + 40)).epsilon(1e-14));
+  CHECK(events["units"]["F"] == "N");
   CHECK(events["events"][2]["end"]["sample"].get<int>() == 41 * 2 + 41);
+  // icerender reads both events files to the same times.
+  for (const char* name : {"fl.events.json", "fl.events.csv"}) {
+    CAPTURE(name);
+    const auto times = render::read_events(dir / name);
+    REQUIRE(times.size() == 3);
+    for (std::size_t k = 0; k < 3; ++k) {
+      CHECK(times[k].peak == Approx(events["events"][k]["peak"]["time"].get<double>()).epsilon(1e-9));
+      CHECK(times[k].end == Approx(events["events"][k]["end"]["time"].get<double>()).epsilon(1e-9));
+      CHECK(times[k].start == Approx(events["events"][k]["start"]["time"].get<double>()).epsilon(1e-9));
+    }
+  }
   const std::string png = slurp(dir / "fl.png");
   CHECK(png.rfind("\x89PNG", 0) == 0);
 
