@@ -31,8 +31,8 @@ void fuse_collinear(CellPolygon& p) {
   }
 }
 
-// Union of two convex parts across a shared diagonal edge, if convex.
-bool try_merge(CellPolygon& a, const CellPolygon& b, double tol) {
+// Union of two parts of one cell across a shared diagonal edge.
+bool union_across(const CellPolygon& a, const CellPolygon& b, double tol, CellPolygon& u) {
   const size_t na = a.v.size(), nb = b.v.size();
   for (size_t i = 0; i < na; ++i) {
     if (!label::is_diagonal(a.label[i])) continue;
@@ -41,7 +41,7 @@ bool try_merge(CellPolygon& a, const CellPolygon& b, double tol) {
       if (b.label[j] != a.label[i]) continue;
       const Vec2 q0 = b.v[j], q1 = b.v[(j + 1) % nb];
       if (!near(p0, q1, tol) || !near(p1, q0, tol)) continue;
-      CellPolygon u;
+      u = CellPolygon();
       // a from p1 around to p0, then b strictly between q1 (= p0) and q0 (= p1).
       for (size_t k = 0; k < na; ++k) {
         const size_t m = (i + 1 + k) % na;
@@ -53,13 +53,60 @@ bool try_merge(CellPolygon& a, const CellPolygon& b, double tol) {
         u.v.push_back(b.v[m]);
         u.label.push_back(b.label[m]);
       }
-      if (!is_convex_ccw(u.v, 1e-12)) return false;
       fuse_collinear(u);
-      a = std::move(u);
       return true;
     }
   }
   return false;
+}
+
+bool try_merge(CellPolygon& a, const CellPolygon& b, double tol) {
+  CellPolygon u;
+  if (!union_across(a, b, tol, u) || !is_convex_ccw(u.v, 1e-12)) return false;
+  a = std::move(u);
+  return true;
+}
+
+// A cell around one reflex vertex r of the outline cannot be convex: cut it
+// in two through r. The cut may run in any direction between the
+// extensions of the two outline edges at r (both halves are then convex);
+// of eight directions spread over that range, take the one whose smaller
+// half is largest, so that no sliver is left.
+bool recut(const CellPolygon& u, int cut_label, CellPolygon& h1, CellPolygon& h2) {
+  const size_t n = u.v.size();
+  int reflex = -1;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2 e0 = u.v[k] - u.v[(k + n - 1) % n], e1 = u.v[(k + 1) % n] - u.v[k];
+    if (cross(e0, e1) < -1e-9 * e0.norm() * e1.norm()) {
+      if (reflex >= 0) return false;  // more than one: leave the parts as they are
+      reflex = static_cast<int>(k);
+    }
+  }
+  if (reflex < 0) return false;
+  const Vec2 r = u.v[static_cast<size_t>(reflex)];
+  const Vec2 d1 = (r - u.v[(static_cast<size_t>(reflex) + n - 1) % n]).normalized();
+  const Vec2 d2 = (r - u.v[(static_cast<size_t>(reflex) + 1) % n]).normalized();
+  const double sweep = std::atan2(cross(d1, d2), d1.dot(d2));
+  if (!(sweep > 0)) return false;
+  const double base = std::atan2(d1.y(), d1.x());
+  const double total = signed_area(u.v);
+  double best = 0.0;
+  for (int j = 0; j < 8; ++j) {
+    const double phi = base + sweep * (j + 0.5) / 8.0;
+    const Vec2 far = r + Vec2(std::cos(phi), std::sin(phi));
+    const ClipLine left = ClipLine::through(r, far, cut_label, true);
+    const ClipLine right = ClipLine::through(r, far, cut_label, false);
+    CellPolygon a = clip(u, left), b = clip(u, right);
+    if (a.empty() || b.empty() || !is_convex_ccw(a.v, 1e-12) || !is_convex_ccw(b.v, 1e-12)) continue;
+    const double aa = signed_area(a.v), ab = signed_area(b.v);
+    if (std::abs(aa + ab - total) > 1e-9 * total) continue;
+    if (std::min(aa, ab) > best) {
+      best = std::min(aa, ab);
+      h1 = std::move(a);
+      h2 = std::move(b);
+    }
+  }
+  return best > 0;
 }
 
 struct HalfEdge {
@@ -90,6 +137,18 @@ Lattice build_lattice(std::vector<std::vector<CellPolygon>> parts, double min_ed
             merged = true;
           }
     }
+    // Parts left unmerged meet at a reflex vertex: re-cut them there in the
+    // best direction instead of along the arbitrary partition diagonal.
+    for (size_t i = 0; i < ps.size(); ++i)
+      for (size_t j = i + 1; j < ps.size(); ++j) {
+        CellPolygon u, h1, h2;
+        if (!union_across(ps[i], ps[j], tol, u)) continue;
+        if (!recut(u, label::diagonal(1000000 + static_cast<int>(g)), h1, h2)) continue;
+        if (std::min(signed_area(h1.v), signed_area(h2.v)) <= std::min(signed_area(ps[i].v), signed_area(ps[j].v)))
+          continue;
+        ps[i] = std::move(h1);
+        ps[j] = std::move(h2);
+      }
     for (auto& p : ps) {
       out.cell_generator.push_back(static_cast<int>(g));
       elements.push_back(std::move(p));

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+#include <cstdio>
 #include <set>
 
 #include "ice/mesh.hpp"
@@ -267,6 +268,54 @@ TEST_CASE("non-convex polygon: convex cells, exact count, exact area", "[mesh]")
   CHECK(corner);
   const MeshQuality q = mesh_quality(m);
   CHECK(std::abs(q.beams - q.expected_beams) <= 0.02 * q.expected_beams);
+  // The cell around the reflex corner is cut in two halves, not a sliver.
+  CHECK(q.area_min > 0.2 * q.area_mean);
+}
+
+TEST_CASE("star polygon from a file: five reflex corners, no slivers", "[mesh]") {
+  const std::string path = std::string(ICE_BINARY_DIR) + "/test_star.csv";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fprintf(f, "x,y\n");
+    for (int k = 0; k < 10; ++k) {
+      const double r = k % 2 == 0 ? 3.0 : 1.3, a = 2 * pi * k / 10;
+      std::fprintf(f, "%.17g,%.17g\n", r * std::cos(a), r * std::sin(a));
+    }
+    std::fclose(f);
+  }
+  const Outline star = read_polygon_file(path);
+  REQUIRE(star.outer.size() == 10);
+  MeshOptions o;
+  o.elements = 400;
+  const SheetMesh m = make_sheet_mesh(star, o);
+  REQUIRE(m.cell_count() == 400);
+  double area = 0;
+  for (const auto& c : m.cells) {
+    REQUIRE(convex_ccw(c));
+    area += poly_area(c);
+  }
+  CHECK(std::abs(area - outline_area(star)) <= 1e-9 * area);
+  const MeshQuality q = mesh_quality(m);
+  CHECK(q.area_min > 0.05 * q.area_mean);
+  CHECK(m.generators.size() < 400u);  // reflex corners split cells, so fewer generators
+}
+
+TEST_CASE("polygon files: CSV and JSON, errors name the line", "[mesh]") {
+  const std::string dir = std::string(ICE_BINARY_DIR) + "/";
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::FILE* f = std::fopen((dir + name).c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return dir + name;
+  };
+  const Outline a = read_polygon_file(write("sq.json", "{\"vertices\": [[0,0],[0,1],[1,1],[1,0]]}"));
+  CHECK(outline_area(a) == Approx(1.0));  // clockwise input made counter-clockwise
+  const Outline b = read_polygon_file(write("sq.csv", "# square\n0 0\n1,0\n1;1\n0,1\n"));
+  CHECK(outline_area(b) == Approx(1.0));
+  CHECK_THROWS_WITH(read_polygon_file(write("bad.csv", "0,0\n1,0\n1,x\n")), Catch::Contains("line 3"));
+  CHECK_THROWS_WITH(read_polygon_file(write("bow.csv", "0,0\n1,1\n1,0\n0,1\n")), Catch::Contains("self-intersecting"));
+  CHECK_THROWS_AS(read_polygon_file(write("bad.json", "[[0,0],[1,0],[1]]")), Error);
+  CHECK_THROWS_AS(read_polygon_file(dir + "does-not-exist.csv"), Error);
 }
 
 TEST_CASE("regions: predicates select cells by centroid", "[mesh]") {
