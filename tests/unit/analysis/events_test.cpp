@@ -116,6 +116,33 @@ TEST_CASE("event thresholds: drop ratio, drop time, peak size, no drop at the en
     CHECK(ev[0].end == 90);  // lowest F within 4 s of the peak at sample 50
     CHECK(ev[0].drop_ratio == Approx(0.4).epsilon(1e-12));
   }
+  SECTION("a second bump during the drop window is its own event") {
+    // 0 -> 100 N over 2 s, down to 40 N over 1 s, up to 90 N over 1 s, down
+    // to 10 N over 1 s, then flat: all within one 5 s drop window.
+    FLRecord r;
+    const std::vector<std::pair<double, double>> knots = {{0, 0}, {2, 100}, {3, 40}, {4, 90}, {5, 10}, {9, 10}};
+    for (int i = 0; i <= 90; ++i) {
+      const double t = 0.1 * i;
+      std::size_t k = 1;
+      while (knots[k].first < t - 1e-12) ++k;
+      const auto [t0, f0] = knots[k - 1];
+      const auto [t1, f1] = knots[k];
+      r.time.push_back(t);
+      r.pushed_length.push_back(speed * t);
+      r.horizontal.push_back(f0 + (f1 - f0) * (t - t0) / (t1 - t0));
+      r.vertical.push_back(0.0);
+      r.lateral.push_back(0.0);
+    }
+    const auto ev = find_peak_events(r);
+    REQUIRE(ev.size() == 2);
+    CHECK(ev[0].peak == 20);
+    CHECK(ev[0].end == 30);  // the lowest F before F climbs back above 70 N
+    CHECK(ev[0].drop_ratio == Approx(0.6).epsilon(1e-12));
+    CHECK(ev[1].start == 30);
+    CHECK(ev[1].peak == 40);
+    CHECK(ev[1].end == 50);
+    CHECK(ev[1].peak_force == Approx(90.0).epsilon(1e-12));
+  }
   SECTION("a peak without a drop before the record ends is not an event") {
     FLRecord r = sawtooth({100, 200});
     // Replace the trailing base samples by a rise that ends at the record's end.
