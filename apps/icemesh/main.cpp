@@ -33,7 +33,7 @@ void add_common(CLI::App* c, Common& o) {
   l->excludes(n);
   c->add_option("--seed", o.seed, "Seed of the random generators (same seed, same mesh)")->capture_default_str();
   c->add_option("--tag", o.tags,
-                "Name a set of cells, NAME:PREDICATE on the cell centroid, e.g. far-end:x>17.2 or "
+                "Name a set of cells, NAME:PREDICATE on the cell centroid, e.g. 'far-end:x>17.2' (quote it for the shell) or "
                 "'band:x>=1&x<2&y>0'; variables x, y, r [m], operators < <= > >=, '&' joins, keywords all, "
                 "boundary, interior. Repeatable.");
   c->add_option("--lloyd-tolerance", o.lloyd_tolerance,
@@ -87,7 +87,7 @@ int info(const std::string& path) {
   const double l = q.element_size;
   std::printf("%s\n", path.c_str());
   std::printf("  elements         %d (boundary cells %d)\n", q.cells, q.boundary_cells);
-  std::printf("  beams            %d (3n - 3 - boundary = %d, %+.2f %%)\n", q.beams, q.expected_beams,
+  std::printf("  beams            %d (Euler 3n - 3 - boundary + 3 holes = %d, %+.2f %%)\n", q.beams, q.expected_beams,
               q.expected_beams ? 100.0 * (q.beams - q.expected_beams) / q.expected_beams : 0.0);
   std::printf("  element size l   %.6g m (thickness h = %.6g m, l/h = %.3g)\n", l, m.thickness, l / m.thickness);
   std::printf("  cell area        min %.6g  mean %.6g  max %.6g m^2\n", q.area_min, q.area_mean, q.area_max);
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
       "icemesh: mesh an ice sheet into convex prisms (centroidal Voronoi tessellation in plan, extruded through "
       "the thickness) joined by a beam lattice, one beam per pair of cells sharing an edge. SI units: metres.\n"
       "Examples:\n"
-      "  icemesh rect --width 4.6 --length 17.5 --thickness 0.045 --elements 1422 --seed 1 --tag far-end:x>17.2 "
+      "  icemesh rect --width 4.6 --length 17.5 --thickness 0.045 --elements 1422 --seed 1 --tag 'far-end:x>17.2' "
       "-o mesh.h5\n"
       "  icemesh ring --inner-radius 1 --outer-radius 6 --thickness 0.3 --element-size 0.25 -o ring.h5\n"
       "  icemesh info mesh.h5\n"

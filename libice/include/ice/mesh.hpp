@@ -124,7 +124,7 @@ struct MeshQuality {
   double edge_min = 0.0;                  // shortest shared edge b [m]
   double angle_min = 0.0;                 // smallest interior cell angle [degrees]
   double aspect_mean = 0.0, aspect_max = 0.0;  // cell diameter / (2 x min centroid-edge distance); 1.15 for a regular hexagon
-  int expected_beams = 0;                 // 3 n - 3 - boundary cells (Euler, for a simply connected sheet)
+  int expected_beams = 0;                 // 3 n - 3 - boundary cells + 3 holes (Euler, all Voronoi vertices of degree 3)
 };
 MeshQuality mesh_quality(const SheetMesh& mesh);
 

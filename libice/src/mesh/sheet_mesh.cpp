@@ -33,7 +33,7 @@ MeshQuality mesh_quality(const SheetMesh& m) {
   q.beams = m.beam_count();
   for (auto b : m.on_boundary) q.boundary_cells += b ? 1 : 0;
   q.element_size = m.element_size();
-  q.expected_beams = 3 * q.cells - 3 - q.boundary_cells;
+  q.expected_beams = 3 * q.cells - 3 - q.boundary_cells + 3 * static_cast<int>(m.outline.holes.size());
   if (q.cells == 0) return q;
   q.area_min = 1e300, q.area_max = 0, q.angle_min = 180;
   double area_sum = 0, aspect_sum = 0;

@@ -236,7 +236,7 @@ TEST_CASE("ring: cells cut by the hole stay convex; the hole is the inscribed po
   CHECK(area > outline_area(ring));
   CHECK(area < outline_area(ring) + 0.05 * pi * 1.0);
   // Cells touching the hole are boundary cells, and beams follow Euler for
-  // an annulus: 3n - 3 - boundary + 3.
+  // an annulus: 3n - 3 - boundary + 3 (expected_beams counts the hole).
   int inner = 0;
   for (int i = 0; i < m.cell_count(); ++i)
     if (m.cell_centroid(i).norm() < 1.0 + m.element_size() * 0.7) {
@@ -245,7 +245,8 @@ TEST_CASE("ring: cells cut by the hole stay convex; the hole is the inscribed po
     }
   CHECK(inner > 10);
   const MeshQuality q = mesh_quality(m);
-  CHECK(std::abs(q.beams - (q.expected_beams + 3)) <= 0.01 * q.beams);
+  CHECK(q.expected_beams == 3 * q.cells - q.boundary_cells);
+  CHECK(std::abs(q.beams - q.expected_beams) <= 0.01 * q.beams);
 }
 
 TEST_CASE("non-convex polygon: convex cells, exact count, exact area", "[mesh]") {
