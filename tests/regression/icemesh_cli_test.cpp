@@ -1,0 +1,117 @@
+// icemesh as a user runs it: a mesh and its report, and bad input that
+// must give one error line, a non-zero exit and no file at all.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ice/mesh.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string exe = std::string(ICE_BINARY_DIR) + "/bin/icemesh";
+  REQUIRE(fs::exists(exe));  // built by `make build` / `make test`
+  Result r;
+  FILE* p = popen((exe + " " + args + " 2>&1").c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  while (size_t k = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
+  const int s = pclose(p);
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return r;
+}
+
+struct Dir {
+  fs::path path;
+  Dir() {
+    path = fs::temp_directory_path() / ("icemesh_cli_" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("icemesh rect writes a mesh and info reports it", "[icemesh]") {
+  Dir d;
+  const Result r = run("rect --width 1 --length 3 --thickness 0.05 --elements 300 --seed 4 --tag 'end:x>2.8' -o " +
+                       d / "m.h5");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(d / "m.h5"));
+  CHECK(fs::exists(d / "m.xdmf"));
+  const ice::SheetMesh m = ice::read_mesh(d / "m.h5");
+  CHECK(m.cell_count() == 300);
+  CHECK(m.seed == 4);
+  CHECK(m.regions.at("end") == ice::select_cells(m, "x>2.8"));
+  const Result i = run("info " + d / "m.h5");
+  CHECK(i.status == 0);
+  CHECK(i.output.find("elements         300") != std::string::npos);
+  CHECK(i.output.find("region           end: " + std::to_string(m.regions.at("end").size()) + " cells") !=
+        std::string::npos);
+}
+
+TEST_CASE("icemesh bad input: one error line, non-zero exit, nothing written", "[icemesh]") {
+  Dir d;
+  std::ofstream(d / "bowtie.csv") << "0,0\n1,1\n1,0\n0,1\n";
+  const std::string out = " -o " + d / "bad.h5";
+  const char* cases[] = {
+      "rect --width 0 --length 3 --thickness 0.05 --elements 30",
+      "rect --width 1 --length -3 --thickness 0.05 --elements 30",
+      "rect --width 1 --length 3 --thickness 0.05 --elements 1",
+      "rect --width 1 --length 3 --thickness 0.05 --element-size -0.1",
+      "rect --width 1 --length 3 --thickness 1.5 --elements 30",
+      "rect --width 1 --length 3 --elements 30",  // no thickness
+      "rect --width 1 --length 3 --thickness 0.05 --elements 30 --tag 'end:z>1'",
+      "rect --width 1 --length 3 --thickness 0.05 --elements 30 --element-size 0.1",
+      "polygon BOWTIE --thickness 0.05 --elements 30",
+      "ring --inner-radius 2 --outer-radius 1 --thickness 0.05 --elements 30",
+  };
+  for (std::string c : cases) {
+    const auto k = c.find("BOWTIE");
+    if (k != std::string::npos) c.replace(k, 6, d / "bowtie.csv");
+    const Result r = run(c + out);
+    INFO(c << "\n" << r.output);
+    CHECK(r.status != 0);
+    CHECK(lines(r.output) == 1);
+    CHECK(r.output.rfind("icemesh: error: ", 0) == 0);
+  }
+  const Result r = run("rect --width 1 --length 3 --thickness 0.05 --elements 30 -o " + d / "no/such/dir/m.h5");
+  CHECK(r.status != 0);
+  CHECK(r.output.find("does not exist") != std::string::npos);
+  const Result i = run("info " + d / "bowtie.csv");
+  CHECK(i.status != 0);
+  CHECK(lines(i.output) == 1);
+  // Nothing but the input file is left in the folder.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d.path)) files += e.path().filename() != "bowtie.csv";
+  CHECK(files == 0);
+}
+
+TEST_CASE("icemesh --help explains the subcommands", "[icemesh]") {
+  const Result r = run("--help");
+  CHECK(r.status == 0);
+  for (const char* s : {"rect", "polygon", "disc", "ring", "info", "--thickness", "[m]"})
+    CHECK((r.output.find(s) != std::string::npos || run("rect --help").output.find(s) != std::string::npos));
+}
