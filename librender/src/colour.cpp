@@ -28,7 +28,7 @@ Rgb viridis(double t) {
 }
 
 Rgb damage_map(double t) {
-  static const Rgb stops[] = {hex(0xcfe0f0), hex(0xfde0a0), hex(0xf4a040), hex(0xd8452a), hex(0x7a0a12)};
+  static const Rgb stops[] = {hex(0xe4ecf4), hex(0xfde0a0), hex(0xf4a040), hex(0xd8452a), hex(0x7a0a12)};
   return piecewise(stops, 5, t);
 }
 

@@ -18,7 +18,7 @@ Rgb fragment_colour(int id);  // categorical, deterministic in id
 
 inline constexpr Rgb ice_sheet_colour{0.80f, 0.88f, 0.95f};   // intact sheet (fragment view)
 inline constexpr Rgb ice_cover_colour{0.86f, 0.87f, 0.89f};
-inline constexpr Rgb structure_colour{0.52f, 0.54f, 0.58f};
+inline constexpr Rgb structure_colour{0.62f, 0.64f, 0.68f};
 inline constexpr Rgb water_colour{0.16f, 0.42f, 0.68f};
 
 // The colour of every body: ice by the field (values mapped through range),
