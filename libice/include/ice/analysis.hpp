@@ -28,6 +28,7 @@ inline constexpr const char* supported_weight_dataset = "/loads/supported_weight
 
 struct FLRecord {
   std::string structure;                 // structure name
+  std::string run_status;                // the run file's status (complete, running, ...); "" if not from a file
   double width = 0.0;                    // structure width for line loads [m]
   std::vector<double> time;              // [s]
   std::vector<double> pushed_length;     // L [m]

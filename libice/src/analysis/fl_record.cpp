@@ -1,3 +1,4 @@
+#include <cmath>
 #include <string>
 
 #include "ice/analysis.hpp"
@@ -21,6 +22,8 @@ FLRecord fl_record(const LoadRecord& loads, int structure, const std::string& na
     if (structure < 0 || structure >= static_cast<int>(loads.force[i].size()))
       throw Error("load sample " + std::to_string(i) + " has no structure " + std::to_string(structure));
     const Vec3& f = loads.force[i][structure];  // contact force on the structure
+    if (!f.allFinite() || !std::isfinite(loads.time[i]) || !std::isfinite(loads.pushed_length[i]))
+      throw Error("load sample " + std::to_string(i) + " of structure '" + name + "' is not finite (the run went bad?)");
     r.horizontal[i] = -f.x() + 0.0;  // + 0.0: no "-0" in the outputs
     r.vertical[i] = -f.z() + 0.0;
     r.lateral[i] = f.y();

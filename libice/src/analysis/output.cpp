@@ -103,6 +103,7 @@ void write_stats_json(const std::string& path, const FLRecord& r, const FLStatis
   nlohmann::json j;
   j["format"] = "ice-fdem-fl-stats";
   j["source"] = source;
+  j["run_status"] = r.run_status;
   j["structure"] = r.structure;
   j["structure_width_m"] = r.width;
   j["samples"] = s.samples;

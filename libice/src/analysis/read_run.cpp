@@ -24,7 +24,13 @@ FLRecord read_fl_record(const std::string& run_path, const std::string& structur
   if (loads.time.empty())
     throw Error("'" + run_path + "' has no load samples (status '" + run.status() + "')");
   const double width = index < static_cast<int>(widths.size()) ? widths[index] : 0.0;
-  FLRecord r = fl_record(loads, index, names[index], width);
+  FLRecord r;
+  try {
+    r = fl_record(loads, index, names[index], width);
+  } catch (const Error& e) {
+    throw Error("'" + run_path + "': " + e.what());
+  }
+  r.run_status = run.status();
   // Not written by icesim yet: /loads/supported_weight [S x ns] f64, the
   // weight of the ice resting on each structure [N]. Read when present.
   const h5::File f = h5::File::open_read(run_path);

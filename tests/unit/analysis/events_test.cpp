@@ -51,6 +51,8 @@ TEST_CASE("load record signs: F = -force_x, V = -force_z, lateral = force_y", "[
   CHECK(r.lateral == std::vector<double>{7.0, -4.0});
   CHECK(r.width == 4.6);
   CHECK_THROWS_AS(fl_record(loads, 2, "none", 1.0), Error);
+  loads.force[1][1].x() = std::nan("");
+  CHECK_THROWS_WITH(fl_record(loads, 1, "plane", 4.6), Catch::Contains("sample 1") && Catch::Contains("not finite"));
 }
 
 TEST_CASE("a sawtooth gives exactly its peak events", "[analysis]") {

@@ -111,6 +111,8 @@ TEST_CASE("icefl job: CSV, statistics, events and plots", "[analysis][run]") {
   CHECK(stats["peak_trend_sign"].get<int>() == 1);
   CHECK(stats["contact_fraction"].get<double>() == 1.0);
   CHECK(stats["weight_correlation"].is_null());
+  CHECK(stats["run_status"] == "complete");
+  CHECK(summary.find("note:") == std::string::npos);
   const auto events = nlohmann::json::parse(slurp(dir / "fl.events.json"));
   REQUIRE(events["events"].size() == 3);
   CHECK(events["events"][2]["peak"]["F"].get<double>() == 200.0);
