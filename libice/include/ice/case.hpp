@@ -34,7 +34,8 @@ struct StructureSpec {
 
 struct DriveSpec {
   bool enabled = true;
-  double speed = 0.05;   // pushing speed in -x [m/s]
+  double speed = 0.05;   // pushing speed [m/s]
+  Vec3 direction = Vec3(-1, 0, 0);  // unit vector (normalised from the case) [-]
   double band = 0.0;     // driven cells: centroid within `band` of the far end [m]; 0: cells touching the far end
   std::string region;    // or a named mesh region (overrides band)
 };
@@ -69,6 +70,8 @@ struct Case {
 
   double ice_density = 930.0;    // [kg/m^3]
   double ice_thickness = 0.045;  // [m]
+  double initial_heave = 0.0;    // sheet raised above its floating position at t = 0 [m]
+  std::string hold_region;       // cells held still (fixed): a mesh region or a cell predicate; "" none
   double gravity = 9.81;         // [m/s^2]; 0 switches gravity off
   BeamMaterial beams;
   bool fracture = true;

@@ -23,7 +23,7 @@ const char* const defaults_text = R"({
   "schema_version": 1,
   "name": "",
   "description": "",
-  "ice": {"density": 930.0, "thickness": 0.045},
+  "ice": {"density": 930.0, "thickness": 0.045, "initial_heave": 0.0},
   "beams": {"youngs_modulus": 70.0e6, "poisson_ratio": 0.3, "damping_ratio": 0.75,
             "tensile_strength": 40.0e3, "shear_strength": 40.0e3, "fracture_energy": 18.0,
             "calibrate": false, "fracture": true},
@@ -33,7 +33,8 @@ const char* const defaults_text = R"({
   "water": {"enabled": true, "density": 1000.0, "drag_coefficient": 1.0, "surface_z": 0.0},
   "gravity": 9.81,
   "time": {"dt": "auto", "safety_factor": 0.5, "duration": 330.0},
-  "drive": {"enabled": true, "speed": 0.05, "band": 0.0, "region": ""},
+  "drive": {"enabled": true, "speed": 0.05, "direction": [-1.0, 0.0, 0.0], "band": 0.0, "region": ""},
+  "hold": {"region": ""},
   "ice_cover": {"enabled": false, "gap": 0.0, "width": 1.0, "blocks": 1},
   "structures": [],
   "mesh": {"file": "", "shape": "rect", "width": 4.6, "length": 17.5, "radius": 0.0, "inner_radius": 0.0,
@@ -95,11 +96,13 @@ class Checker {
     // Nearest sibling first, then the nearest key anywhere in the schema.
     std::string best;
     int best_d = 1 << 30;
+    const int limit = std::max<int>(2, static_cast<int>(key.size()) / 3);
     for (auto it = allowed.begin(); it != allowed.end(); ++it) {
-      const int d = edit_distance(key, it.key());
+      int d = edit_distance(key, it.key());
+      // A key that is the start of a valid one ("angle" for "angle_deg") is close too.
+      if (key.size() >= 3 && it.key().rfind(key, 0) == 0) d = std::min(d, limit);
       if (d < best_d) best_d = d, best = it.key();
     }
-    const int limit = std::max<int>(2, static_cast<int>(key.size()) / 3);
     std::string hint;
     if (!best.empty() && best_d <= limit) {
       hint = "did you mean '" + join(path, best) + "'?";
@@ -128,6 +131,12 @@ class Checker {
         if (!def.contains(it.key())) unknown_key(path, it.key(), def);
         check(it.value(), def[it.key()], join(path, it.key()));
       }
+      return;
+    }
+    if (def.is_array() && path != "structures") {  // a fixed-length vector of numbers
+      if (!user.is_array() || user.size() != def.size() ||
+          !std::all_of(user.begin(), user.end(), [](const json& v) { return v.is_number(); }))
+        fail("key '" + path + "' must be a list of " + std::to_string(def.size()) + " numbers");
       return;
     }
     if (def.is_array()) {  // structures
@@ -266,8 +275,10 @@ void apply_set(json& user, const std::string& set, const Checker& c) {
     } else {
       if (!p->is_object()) c.fail("--set '" + set + "': '" + k + "' is inside a value that is not an object");
       if (!last && !p->contains(k)) {
-        // Create the parent object (structures must exist to be indexed).
-        (*p)[k] = json::object();
+        // Create the parent: a list when indexed (then empty, so the index fails), else an object.
+        const std::string& next = parts[i + 1];
+        const bool index = !next.empty() && std::all_of(next.begin(), next.end(), ::isdigit);
+        (*p)[k] = index ? json::array() : json::object();
       }
       p = &(*p)[k];
     }
@@ -315,6 +326,8 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   k.name = r["name"];
   k.ice_density = c.positive(r, "ice.density", "ice density [kg/m^3]");
   k.ice_thickness = c.positive(r, "ice.thickness", "ice thickness [m]");
+  k.initial_heave = c.finite(r, "ice.initial_heave");
+  if (std::abs(k.initial_heave) >= k.ice_thickness) c.fail("key 'ice.initial_heave' must be smaller than the ice thickness");
   k.gravity = c.non_negative(r, "gravity", "gravity [m/s^2]");
 
   BeamMaterial& b = k.beams;
@@ -360,6 +373,14 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   k.drive.speed = c.non_negative(r, "drive.speed", "pushing speed [m/s]");
   k.drive.band = c.non_negative(r, "drive.band", "driven band [m]");
   k.drive.region = r["drive"]["region"];
+  {
+    const auto d = r["drive"]["direction"];
+    k.drive.direction = Vec3(d[0].get<double>(), d[1].get<double>(), d[2].get<double>());
+    if (!(k.drive.direction.norm() > 0) || !std::isfinite(k.drive.direction.norm()))
+      c.fail("key 'drive.direction' must be a non-zero vector");
+    k.drive.direction.normalize();
+  }
+  k.hold_region = r["hold"]["region"];
 
   k.ice_cover.enabled = r["ice_cover"]["enabled"];
   k.ice_cover.gap = c.non_negative(r, "ice_cover.gap", "gap [m] (0: ice thickness)");

@@ -58,11 +58,15 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
     std::vector<std::int32_t> pairs;
     std::vector<double> spring, pdata;
     std::vector<std::uint8_t> touching;
+    std::vector<std::int32_t> cut_body;
+    std::vector<double> cut;
     for (const auto& c : s.contacts) {
       pairs.insert(pairs.end(), {c.a, c.b});
       spring.insert(spring.end(), {c.tangential_spring.x(), c.tangential_spring.y(), c.tangential_spring.z()});
       pdata.insert(pdata.end(), {c.plastic_volume, c.previous_volume, c.previous_area, c.elastic_energy});
       touching.push_back(c.touching ? 1 : 0);
+      cut_body.push_back(c.cut_body);
+      cut.insert(cut.end(), {c.cut_normal.x(), c.cut_normal.y(), c.cut_normal.z(), c.cut_offset});
     }
     const hsize_t nc = rows(s.contacts.size());
     f.write("/state/contact_pairs", pairs, {nc, 2});
@@ -70,6 +74,11 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
     // plastic_volume, previous_volume, previous_area, elastic_energy
     f.write("/state/contact_data", pdata, {nc, 4});
     f.write("/state/contact_touching", touching, {nc});
+    f.write("/state/contact_cut_body", cut_body, {nc});
+    // cut_normal x, y, z, cut_offset
+    f.write("/state/contact_cut", cut, {nc, 4});
+    f.write("/state/external_force", flat(s.external_force), {rows(s.external_force.size()), 3});
+    f.write("/state/external_torque", flat(s.external_torque), {rows(s.external_torque.size()), 3});
     f.write("/state/structure_force", flat(s.structure_force), {rows(s.structure_force.size()), 3});
     f.write("/state/structure_moment", flat(s.structure_moment), {rows(s.structure_moment.size()), 3});
     f.write("/state/pushed_length", std::vector<double>{s.pushed_length});
@@ -119,6 +128,8 @@ State read_checkpoint(const std::string& path, const Model& m) {
   const auto spring = f.read<double>("/state/contact_tangential_spring");
   const auto pdata = f.read<double>("/state/contact_data");
   const auto touching = f.read<std::uint8_t>("/state/contact_touching");
+  const auto cut_body = f.read<std::int32_t>("/state/contact_cut_body");
+  const auto cut = f.read<double>("/state/contact_cut");
   for (size_t k = 0; k < touching.size(); ++k) {
     ContactPair c;
     c.a = pairs.at(2 * k);
@@ -129,18 +140,24 @@ State read_checkpoint(const std::string& path, const Model& m) {
     c.previous_area = pdata.at(4 * k + 2);
     c.elastic_energy = pdata.at(4 * k + 3);
     c.touching = touching[k] != 0;
+    c.cut_body = static_cast<std::int8_t>(cut_body.at(k));
+    c.cut_normal = Vec3(cut.at(4 * k), cut.at(4 * k + 1), cut.at(4 * k + 2));
+    c.cut_offset = cut.at(4 * k + 3);
     s.contacts.push_back(c);
   }
   s.structure_force = vec3s(f.read<double>("/state/structure_force"));
   s.structure_moment = vec3s(f.read<double>("/state/structure_moment"));
+  s.external_force = vec3s(f.read<double>("/state/external_force"));
+  s.external_torque = vec3s(f.read<double>("/state/external_torque"));
   s.pushed_length = f.read<double>("/state/pushed_length").at(0);
   EnergyLedger& e = s.energy;
   double* fields[] = {&e.kinetic, &e.gravity_potential, &e.buoyancy_potential, &e.beam_elastic, &e.cohesive_elastic,
                       &e.contact_elastic, &e.beam_damping, &e.fracture, &e.drag, &e.contact_damping,
-                      &e.contact_plastic, &e.friction, &e.driven_work, &e.residual};
+                      &e.contact_plastic, &e.friction, &e.driven_work, &e.external_work, &e.residual};
   const auto terms = energy_terms(EnergyLedger{});
-  static_assert(sizeof(fields) / sizeof(fields[0]) == 14);
-  if (terms.size() != 14) throw Error("internal: energy ledger terms changed; update checkpoint.cpp");
+  // Every ledger field must be listed here and in energy_terms (run_writer.cpp).
+  static_assert(sizeof(EnergyLedger) == sizeof(fields) / sizeof(fields[0]) * sizeof(double));
+  if (terms.size() != sizeof(fields) / sizeof(fields[0])) throw Error("internal: energy ledger terms changed; update checkpoint.cpp");
   for (size_t k = 0; k < terms.size(); ++k) *fields[k] = f.read<double>("/state/energy/" + terms[k].first).at(0);
 
   const size_t n = static_cast<size_t>(m.body_count()), nb = static_cast<size_t>(m.beam_count());

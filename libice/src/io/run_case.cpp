@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "ice/checkpoint.hpp"
+#include "ice/contact.hpp"
 #include "ice/run_file.hpp"
 #include "ice/step.hpp"
 #include "io/progress.hpp"
@@ -189,7 +190,12 @@ RunResult run_case(const RunOptions& opt) {
     writer->flush();
   }
 
+  Workspace w;
   auto save_checkpoint = [&] {
+    // Contact dissipation still pending in the workspace (booked at the next
+    // step otherwise, with the same velocities): book it now so the
+    // checkpointed ledger is complete and the resumed run adds the same bits.
+    if (m.switches.contact) book_contact_energy(m, s, w.contact, s.velocity, s.angular_velocity, false);
     writer->flush();
     CheckpointInfo info;
     info.case_json = c.resolved_json;
@@ -202,7 +208,6 @@ RunResult run_case(const RunOptions& opt) {
     result.checkpoint_path = checkpoint_path;
   };
 
-  Workspace w;
   w.resize(m);
   w.profile = true;
   SignalGuard signals;

@@ -30,6 +30,7 @@ std::vector<std::pair<std::string, double>> energy_terms(const EnergyLedger& e) 
           {"contact_plastic", e.contact_plastic},
           {"friction", e.friction},
           {"driven_work", e.driven_work},
+          {"external_work", e.external_work},
           {"residual", e.residual}};
 }
 

@@ -59,24 +59,27 @@ SheetMesh case_mesh(const Case& c) {
   return make_sheet_mesh(outline, c.mesh.options);
 }
 
+namespace {
+// A mesh region by name, or else a select_cells predicate.
+std::vector<int> region_cells(const SheetMesh& mesh, const std::string& region, const char* key) {
+  const auto it = mesh.regions.find(region);
+  if (it != mesh.regions.end()) return it->second;
+  try {
+    return select_cells(mesh, region);
+  } catch (const Error& e) {
+    std::string names;
+    for (const auto& [name, cells] : mesh.regions) names += (names.empty() ? "" : ", ") + name;
+    throw Error(std::string("key '") + key + "' = '" + region + "' is neither a mesh region (" +
+                (names.empty() ? "the mesh has none" : names) + ") nor a cell predicate: " + e.what());
+  }
+}
+}  // namespace
+
 std::vector<int> driven_cells(const Case& c, const SheetMesh& mesh) {
   std::vector<int> out;
   if (!c.drive.enabled) return out;
   if (!c.drive.region.empty()) {
-    const auto it = mesh.regions.find(c.drive.region);
-    if (it != mesh.regions.end()) {
-      out = it->second;
-    } else {
-      // Not a region of the mesh: a cell predicate (select_cells).
-      try {
-        out = select_cells(mesh, c.drive.region);
-      } catch (const Error& e) {
-        std::string names;
-        for (const auto& [name, cells] : mesh.regions) names += (names.empty() ? "" : ", ") + name;
-        throw Error("key 'drive.region' = '" + c.drive.region + "' is neither a mesh region (" +
-                    (names.empty() ? "the mesh has none" : names) + ") nor a cell predicate: " + e.what());
-      }
-    }
+    out = region_cells(mesh, c.drive.region, "drive.region");
   } else {
     const Extent e = extent_of(mesh);
     const double tol = 1e-9 * std::max(1.0, e.x_max - e.x_min);
@@ -100,11 +103,14 @@ std::vector<int> driven_cells(const Case& c, const SheetMesh& mesh) {
 
 Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
   if (mesh.cells.empty()) throw Error("the mesh has no cells");
+  if (std::abs(mesh.thickness - c.ice_thickness) > 1e-9 * c.ice_thickness)
+    throw Error("the mesh has thickness " + fmt(mesh.thickness) + " m but the case's ice.thickness is " +
+                fmt(c.ice_thickness) + " m");
   Model m;
   m.ice_density = c.ice_density;
   m.ice_thickness = c.ice_thickness;
   m.gravity = c.gravity;
-  m.drive_velocity = c.drive.enabled ? Vec3(-c.drive.speed, 0, 0) : Vec3::Zero();
+  m.drive_velocity = c.drive.enabled ? Vec3(c.drive.speed * c.drive.direction) : Vec3::Zero();
   m.dt = c.dt;
   m.beam_material = c.beams;
   m.contact = c.contact;
@@ -115,16 +121,23 @@ Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
   m.switches.contact = c.contact_enabled;
 
   const double h = c.ice_thickness, draft = draft_of(c);
-  const double z_bottom = c.water.surface_z - draft;
+  // The floating position; the moving sheet may start raised by initial_heave.
+  const double z_bottom = c.water.surface_z - draft, z_sheet = z_bottom + c.initial_heave;
   const Extent e = extent_of(mesh);
 
   // Ice elements: body i = cell i.
   const std::vector<int> driven = driven_cells(c, mesh);
   std::vector<char> is_driven(mesh.cells.size(), 0);
   for (int i : driven) is_driven[static_cast<size_t>(i)] = 1;
+  std::vector<char> is_held(mesh.cells.size(), 0);
+  if (!c.hold_region.empty())
+    for (int i : region_cells(mesh, c.hold_region, "hold.region")) {
+      if (is_driven[static_cast<size_t>(i)]) throw Error("cell " + std::to_string(i) + " is both driven and held (drive / hold.region)");
+      is_held[static_cast<size_t>(i)] = 1;
+    }
   for (size_t i = 0; i < mesh.cells.size(); ++i)
-    add_body(m, ConvexPolyhedron::prism(mesh.cells[i], z_bottom, z_bottom + h), c.ice_density,
-             is_driven[i] ? BodyKind::driven : BodyKind::dynamic, BodyRole::ice);
+    add_body(m, ConvexPolyhedron::prism(mesh.cells[i], z_sheet, z_sheet + h), c.ice_density,
+             is_driven[i] ? BodyKind::driven : is_held[i] ? BodyKind::fixed : BodyKind::dynamic, BodyRole::ice);
   for (int k = 0; k < mesh.beam_count(); ++k)
     add_beam(m, mesh.beam_cells[static_cast<size_t>(k)][0], mesh.beam_cells[static_cast<size_t>(k)][1], mesh.beam_section(k));
 

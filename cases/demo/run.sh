@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The `make demo` driver: bash cases/demo/run.sh BIN_DIR OUT_DIR
+# Builds a coarse mesh of the Saarinen (2000) sheet and runs a short, coarse
+# version of cases/saarinen2000/case.json (DEMO_UNTIL seconds of simulated
+# time, default 4 s; a few minutes of wall time at most), then prints where
+# the output went. Later steps (F-L analysis, rendering) append below.
+set -euo pipefail
+
+BIN=${1:?usage: run.sh BIN_DIR OUT_DIR}
+OUT=${2:?usage: run.sh BIN_DIR OUT_DIR}
+HERE=$(cd "$(dirname "$0")" && pwd)
+CASE="$HERE/../saarinen2000/case.json"
+UNTIL=${DEMO_UNTIL:-4}
+THREADS=${DEMO_THREADS:-0}   # 0: all cores
+
+mkdir -p "$OUT"
+for tool in icemesh icesim; do
+  [ -x "$BIN/$tool" ] || { echo "demo: $BIN/$tool is missing; build first (make build)" >&2; exit 1; }
+done
+
+# 1. Mesh: the paper's coarsest tessellation (1 422 elements, l = 5.3 h).
+echo "demo: meshing the 4.6 m x 17.5 m sheet (1422 elements)"
+"$BIN/icemesh" rect --width 4.6 --length 17.5 --thickness 0.045 --elements 1422 --seed 1 -o "$OUT/mesh.h5" >/dev/null
+
+# 2. Simulation: the Saarinen case for the first $UNTIL s, with frames every
+#    0.1 s for a smooth animation.
+echo "demo: running icesim to t = $UNTIL s"
+"$BIN/icesim" "$CASE" --mesh "$OUT/mesh.h5" -o "$OUT/run.h5" --until "$UNTIL" --threads "$THREADS" \
+  --set output.frame_interval=0.1
+
+# 3. F-L record (icefl) -- added by the icefl engineer.
+
+# 4. Pictures (icerender) -- added by the icerender engineer.
+
+echo "demo: output in $OUT/"
+echo "  mesh.h5 / mesh.xdmf   the sheet mesh"
+echo "  run.h5                frames, loads, energies (docs/file-formats.md; h5py, icefl, icerender)"
+echo "  run.xdmf              open in ParaView: bodies, beams (damage), centroids over time"
+echo "  run.ckpt.h5           checkpoint: continue with  $BIN/icesim --resume $OUT/run.ckpt.h5 --until 20"

@@ -1,0 +1,226 @@
+// icesim end to end through ice::run_case: a short driven run against a
+// plane, its run file, interruption, and resume bit for bit.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "ice/checkpoint.hpp"
+#include "ice/run_case.hpp"
+#include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
+
+using namespace ice;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A small, fast case: 1 x 2 m sheet of 24 elements, pushed at 0.5 m/s onto a
+// 50 degree plane 2 mm in front of it, so contact starts within a few steps.
+const char* const small_case = R"({
+  "name": "regression",
+  "time": {"duration": 0.2},
+  "drive": {"speed": 0.5},
+  "structures": [{"type": "inclined_plane", "gap": 0.002, "top": 0.3, "bottom": -0.3}],
+  "mesh": {"shape": "rect", "width": 1.0, "length": 2.0, "elements": 24, "seed": 5},
+  "output": {"frame_interval": 0.004, "load_interval": 0.001}
+})";
+
+struct Dir {
+  fs::path path;
+  explicit Dir(const std::string& name) {
+    path = fs::temp_directory_path() / ("icesim_regression_" + std::to_string(getpid()) + "_" + name);
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+RunOptions options(const Dir& d, const std::string& out, double until, std::ostringstream& sink) {
+  const std::string case_path = d / "case.json";
+  if (!fs::exists(case_path)) std::ofstream(case_path) << small_case;
+  RunOptions o;
+  o.case_path = case_path;
+  o.output = d / out;
+  o.until = until;
+  o.progress = false;
+  o.out = &sink;
+  o.log = &sink;
+  o.threads = 1;
+  return o;
+}
+
+// Every dataset of a group, bit for bit.
+void require_same_datasets(const std::string& a, const std::string& b, const std::vector<std::string>& sets) {
+  h5::File fa = h5::File::open_read(a), fb = h5::File::open_read(b);
+  for (const auto& s : sets) {
+    INFO(s);
+    REQUIRE(fa.exists(s) == fb.exists(s));
+    if (!fa.exists(s)) continue;
+    REQUIRE(fa.shape(s) == fb.shape(s));
+    const auto va = fa.read<double>(s), vb = fb.read<double>(s);
+    REQUIRE(va.size() == vb.size());
+    size_t diff = 0;
+    for (size_t i = 0; i < va.size(); ++i) diff += std::memcmp(&va[i], &vb[i], sizeof(double)) != 0;
+    CHECK(diff == 0);
+  }
+}
+
+const std::vector<std::string> state_sets = {
+    "/state/time", "/state/step", "/state/position", "/state/orientation", "/state/velocity",
+    "/state/angular_velocity", "/state/damage", "/state/cohesive", "/state/broken_beams", "/state/contact_pairs",
+    "/state/contact_tangential_spring", "/state/contact_data", "/state/contact_touching", "/state/structure_force",
+    "/state/structure_moment", "/state/pushed_length", "/state/energy/kinetic", "/state/energy/driven_work",
+    "/state/energy/contact_plastic", "/state/energy/residual"};
+const std::vector<std::string> run_sets = {"/frames/time",     "/frames/position",    "/frames/orientation",
+                                           "/frames/velocity", "/frames/beam_damage", "/frames/vertex_position",
+                                           "/loads/time",      "/loads/force",        "/loads/moment",
+                                           "/energy/kinetic",  "/energy/driven_work", "/energy/residual"};
+
+}  // namespace
+
+TEST_CASE("icesim: a short driven run writes a complete, readable run file", "[regression][icesim]") {
+  Dir d("e2e");
+  std::ostringstream sink;
+  const RunResult r = run_case(options(d, "run.h5", 0.02, sink));
+  REQUIRE(r.status == "complete");
+  CHECK(r.run_path == d / "run.h5");
+  CHECK(fs::exists(d / "run.xdmf"));
+  CHECK(fs::exists(d / "run.ckpt.h5"));
+  CHECK(!fs::exists(d / "run.h5.partial"));
+  const double dt = r.time_step.dt;
+  CHECK(r.time_step.automatic);
+  CHECK(dt == Approx(0.5 * r.time_step.limit).epsilon(1e-15));
+  const std::int64_t steps = std::llround(0.02 / dt);
+  CHECK(r.steps == steps);
+
+  RunReader run(r.run_path);
+  CHECK(run.status() == "complete");
+  CHECK(run.body_count() == 25);  // 24 elements + the plane
+  CHECK(run.structure_names() == std::vector<std::string>{"plane"});
+  // Frames and samples on the step schedule, counting the initial state.
+  const std::int64_t frame_every = std::max<std::int64_t>(1, std::llround(0.004 / dt));
+  const std::int64_t sample_every = std::max<std::int64_t>(1, std::llround(0.001 / dt));
+  CHECK(run.frame_count() == 1 + steps / frame_every);
+  const LoadRecord loads = run.loads();
+  CHECK(static_cast<std::int64_t>(loads.time.size()) == 1 + steps / sample_every);
+  // The drive: L = v t exactly, and the driven bodies moved by -v t in x.
+  for (size_t k = 0; k < loads.time.size(); ++k) CHECK(loads.pushed_length[k] == Approx(0.5 * loads.time[k]).margin(1e-12));
+  const RunFrame last = run.frame(run.frame_count() - 1);
+  const auto kinds = run.kinds();
+  const auto x0 = run.initial_positions();
+  for (int i = 0; i < run.body_count(); ++i)
+    if (kinds[i] == BodyKind::driven) CHECK(last.position[i].x() - x0[i].x() == Approx(-0.5 * last.time).margin(1e-6));
+  // Contact with the plane: it is pushed in -x by the ice by the end.
+  CHECK(loads.force.back().at(0).x() < 0);
+  // The resolved case is stored and parses to the same case.
+  CHECK(parse_case(run.case_json()).resolved_json == run.case_json());
+  CHECK_THAT(sink.str(), Catch::Contains("icesim: done"));
+}
+
+TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run", "[regression][icesim]") {
+  const std::vector<std::string> variant = GENERATE(
+      std::vector<std::string>{}, std::vector<std::string>{"contact.enabled=false"},
+      std::vector<std::string>{"contact.enabled=false", "beams.fracture=false"},
+      std::vector<std::string>{"contact.enabled=false", "beams.fracture=false", "water.enabled=false"});
+  INFO("variant " << (variant.empty() ? std::string("full") : variant.back()) << " " << variant.size());
+  Dir d("resume");
+  std::ostringstream sink;
+  RunOptions o = options(d, "straight.h5", 0.03, sink);
+  o.sets = variant;
+  const RunResult straight = run_case(o);
+  REQUIRE(straight.status == "complete");
+
+  RunOptions first = options(d, "split.h5", 0.03, sink);
+  first.sets = variant;
+  first.interrupt_after_steps = straight.steps / 2 + 1;  // off the frame schedule on purpose
+  const RunResult a = run_case(first);
+  REQUIRE(a.status == "interrupted");
+  CHECK(a.run_path == d / "split.h5.partial");
+  CHECK(RunReader(a.run_path).status() == "interrupted");
+  CHECK(!fs::exists(d / "split.h5"));
+
+  RunOptions second = options(d, "split.h5", 0.03, sink);
+  second.case_path.clear();
+  second.resume = d / "split.ckpt.h5";
+  const RunResult b = run_case(second);
+  REQUIRE(b.status == "complete");
+  CHECK(a.steps + b.steps == straight.steps);
+
+  require_same_datasets(d / "straight.ckpt.h5", d / "split.ckpt.h5", state_sets);
+  require_same_datasets(d / "straight.h5", d / "split.h5", run_sets);
+  // And the resumed run can be extended further from its final checkpoint.
+  RunOptions third = second;
+  third.until = 0.035;
+  const RunResult c = run_case(third);
+  CHECK(c.status == "complete");
+  CHECK(RunReader(d / "split.h5").frame_times().back() <= 0.035 + 1e-12);
+}
+
+TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and checkpoints", "[regression][icesim]") {
+  Dir d("sigint");
+  std::ostringstream sink;
+  RunOptions o = options(d, "run.h5", 1000.0, sink);  // would run for hours
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    try {
+      const RunResult r = run_case(o);
+      _exit(r.status == "interrupted" ? 42 : 1);
+    } catch (...) {
+      _exit(2);
+    }
+  }
+  // Wait until the run is stepping (its run file exists), then interrupt.
+  for (int k = 0; k < 600 && !fs::exists(d / "run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 42);
+  RunReader r(d / "run.h5.partial");
+  CHECK(r.status() == "interrupted");
+  const CheckpointInfo info = read_checkpoint_info(d / "run.ckpt.h5");
+  CHECK(info.run_frames == r.frame_count());
+  CHECK(info.run_samples == static_cast<std::int64_t>(r.loads().time.size()));
+}
+
+TEST_CASE("icesim: bad input gives one clear error and writes nothing", "[regression][icesim]") {
+  Dir d("bad");
+  std::ostringstream sink;
+  {
+    RunOptions o = options(d, "run.h5", 0.01, sink);
+    o.sets = {"beams.poisson_ratio=0.5"};
+    CHECK_THROWS_WITH(run_case(o), Catch::Contains("'beams.poisson_ratio'"));
+  }
+  {
+    RunOptions o = options(d, "run.h5", 0.01, sink);
+    o.sets = {"time.dt=1.0"};
+    CHECK_THROWS_WITH(run_case(o), Catch::Contains("above the stable limit"));
+  }
+  {
+    RunOptions o = options(d, "no_such_folder/run.h5", 0.01, sink);
+    CHECK_THROWS_WITH(run_case(o), Catch::Contains("does not exist"));
+  }
+  CHECK(!fs::exists(d / "run.h5"));
+  CHECK(!fs::exists(d / "run.h5.partial"));
+  CHECK(!fs::exists(d / "run.ckpt.h5"));
+  // --check prints the resolved case and the time step fraction, runs nothing.
+  RunOptions o = options(d, "run.h5", 0.01, sink);
+  o.check = true;
+  std::ostringstream report;
+  o.out = &report;
+  CHECK(run_case(o).status == "checked");
+  CHECK_THAT(report.str(), Catch::Contains("\"youngs_modulus\"") && Catch::Contains("of the limit") &&
+                               Catch::Contains("ice elements      24"));
+  CHECK(!fs::exists(d / "run.h5.partial"));
+}
