@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <map>
 
@@ -18,9 +19,11 @@ std::string last_version;
 const char* body_vs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;   // body frame
 layout(location = 1) in int a_body;
+layout(location = 2) in vec3 a_edge;  // barycentric; 1 on all three corners for a fan diagonal
 uniform samplerBuffer u_bodies;       // per body: position, quaternion (w, x, y, z), colour
 uniform mat4 u_view_proj;
 out vec3 v_world;
+out vec3 v_edge;
 flat out vec3 v_colour;
 vec3 rotate(vec4 q, vec3 v) {
   vec3 u = q.yzw;
@@ -31,19 +34,19 @@ void main() {
   vec4 q = texelFetch(u_bodies, 3 * a_body + 1);
   v_colour = texelFetch(u_bodies, 3 * a_body + 2).rgb;
   v_world = p.xyz + rotate(q, a_pos);
+  v_edge = a_edge;
   gl_Position = u_view_proj * vec4(v_world, 1.0);
 }
 )";
 
 const char* body_fs = R"(#version 330 core
 in vec3 v_world;
+in vec3 v_edge;
 flat in vec3 v_colour;
 uniform vec3 u_eye;
-uniform int u_edges;          // 1: drawing edge lines
-uniform float u_edge_scale;
+uniform float u_edge_darkness;  // 0: no edges
 out vec4 o_colour;
 void main() {
-  if (u_edges == 1) { o_colour = vec4(v_colour * u_edge_scale, 1.0); return; }
   // Flat shading: the face normal from the screen-space derivatives of the
   // world position (exact within a triangle), turned towards the eye.
   vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
@@ -51,7 +54,16 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;
   vec3 sun = normalize(vec3(0.35, -0.55, 0.76));
   float light = 0.36 + 0.50 * max(dot(n, sun), 0.0) + 0.22 * max(dot(n, v), 0.0);
-  o_colour = vec4(min(v_colour * light, vec3(1.0)), 1.0);
+  vec3 c = min(v_colour * light, vec3(1.0));
+  // Polygon edges, about 1 px wide and anti-aliased, from the distance to
+  // the nearest real edge in pixels; faded out on faces only a few pixels
+  // across, so a far view of many small elements does not turn dark.
+  vec3 w = fwidth(v_edge);
+  vec3 px = v_edge / max(w, vec3(1e-6));
+  float d = min(px.x, min(px.y, px.z));
+  float size = 1.0 / max(max(w.x, w.y), w.z);  // smallest triangle height [px], roughly
+  float edge = (1.0 - smoothstep(0.4, 1.4, d)) * smoothstep(3.0, 12.0, size) * u_edge_darkness;
+  o_colour = vec4(c * (1.0 - edge), 1.0);
 }
 )";
 
@@ -107,11 +119,11 @@ struct Renderer::Impl {
   int width = 0, height = 0, samples = 1;
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> buffer;  // OSMesa's colour buffer, bottom row first
-  GLuint vao = 0, vbo = 0, tri_ibo = 0, edge_ibo = 0, body_tbo_buf = 0, body_tex = 0;
+  GLuint vao = 0, vbo = 0, body_tbo_buf = 0, body_tex = 0;
   GLuint water_vao = 0, water_vbo = 0;
   GLuint body_prog = 0, water_prog = 0;
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
-  GLsizei tri_count = 0, edge_count = 0;
+  GLsizei vertex_count = 0;
   int bodies = 0;
   bool water = true;
   double water_z = 0.0;
@@ -141,40 +153,38 @@ Renderer::Renderer(const SceneModel& scene, int width, int height, int samples) 
   m.body_prog = link(body_vs, body_fs);
   m.water_prog = link(water_vs, water_fs);
 
-  // One static vertex buffer of all bodies' body-frame vertices (+ body
-  // index), fan-triangulated faces and de-duplicated edges.
+  // One static vertex buffer of every body's fan-triangulated faces in the
+  // body frame, three vertices a triangle (body index, and barycentric
+  // coordinates that mark which triangle sides are polygon edges).
   struct Vertex {
     float x, y, z;
     std::int32_t body;
+    std::uint8_t edge[4];
   };
   std::vector<Vertex> verts;
-  std::vector<std::uint32_t> tris, edges;
   m.bodies = scene.body_count();
   m.water = scene.water;
   m.water_z = scene.water_z;
   for (int b = 0; b < m.bodies; ++b) {
     const auto& s = scene.shapes[b];
-    const std::uint32_t base = static_cast<std::uint32_t>(verts.size());
-    for (const Vec3& v : s.vertices) verts.push_back({float(v.x()), float(v.y()), float(v.z()), b});
-    std::vector<std::pair<int, int>> seen;
     for (const auto& f : s.faces) {
-      for (size_t k = 1; k + 1 < f.size(); ++k) {
-        tris.push_back(base + f[0]);
-        tris.push_back(base + f[k]);
-        tris.push_back(base + f[k + 1]);
-      }
-      for (size_t k = 0; k < f.size(); ++k) {
-        int a = f[k], c = f[(k + 1) % f.size()];
-        std::pair<int, int> e(std::min(a, c), std::max(a, c));
-        if (std::find(seen.begin(), seen.end(), e) != seen.end()) continue;
-        seen.push_back(e);
-        edges.push_back(base + e.first);
-        edges.push_back(base + e.second);
+      const size_t n = f.size();
+      for (size_t k = 1; k + 1 < n; ++k) {
+        const int idx[3] = {f[0], f[k], f[k + 1]};
+        // Side opposite corner j: opposite 0 is (k, k+1), always a polygon
+        // edge; opposite 1 is (k+1, 0), an edge only for the last triangle;
+        // opposite 2 is (0, k), an edge only for the first.
+        const bool real[3] = {true, k + 2 == n, k == 1};
+        for (int j = 0; j < 3; ++j) {
+          const Vec3& p = s.vertices[idx[j]];
+          Vertex v{float(p.x()), float(p.y()), float(p.z()), b, {0, 0, 0, 0}};
+          for (int c = 0; c < 3; ++c) v.edge[c] = (c == j || !real[c]) ? 255 : 0;
+          verts.push_back(v);
+        }
       }
     }
   }
-  m.tri_count = static_cast<GLsizei>(tris.size());
-  m.edge_count = static_cast<GLsizei>(edges.size());
+  m.vertex_count = static_cast<GLsizei>(verts.size());
 
   glGenVertexArrays(1, &m.vao);
   glBindVertexArray(m.vao);
@@ -184,13 +194,9 @@ Renderer::Renderer(const SceneModel& scene, int width, int height, int samples) 
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribIPointer(1, 1, GL_INT, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
-  glGenBuffers(1, &m.tri_ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, tris.size() * 4, tris.data(), GL_STATIC_DRAW);
-  glGenBuffers(1, &m.edge_ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, edges.size() * 4, edges.data(), GL_STATIC_DRAW);
+  glVertexAttribIPointer(1, 1, GL_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, body)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, edge)));
 
   glGenBuffers(1, &m.body_tbo_buf);
   glBindBuffer(GL_TEXTURE_BUFFER, m.body_tbo_buf);
@@ -277,7 +283,12 @@ Image Renderer::draw(const RunFrame& frame, const std::vector<Rgb>& colours, con
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);  // closed convex bodies: culling would only save time, and breaks on mirrored shapes
+  // Closed convex bodies with faces counter-clockwise from outside (the run
+  // file's contract): back faces are never visible, so culling them halves
+  // the triangles the rasteriser sets up.
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
 
@@ -286,23 +297,11 @@ Image Renderer::draw(const RunFrame& frame, const std::vector<Rgb>& colours, con
   glUniform3f(glGetUniformLocation(m.body_prog, "u_eye"), float(camera.eye.x()), float(camera.eye.y()),
               float(camera.eye.z()));
   glUniform1i(glGetUniformLocation(m.body_prog, "u_bodies"), 0);
-  glUniform1f(glGetUniformLocation(m.body_prog, "u_edge_scale"), 1.0f - opt.edge_darkness);
+  glUniform1f(glGetUniformLocation(m.body_prog, "u_edge_darkness"), opt.edges ? opt.edge_darkness : 0.0f);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, m.body_tex);
   glBindVertexArray(m.vao);
-
-  // Faces pushed back a little so the edge lines win the depth test.
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 1.0f);
-  glUniform1i(glGetUniformLocation(m.body_prog, "u_edges"), 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.tri_ibo);
-  glDrawElements(GL_TRIANGLES, m.tri_count, GL_UNSIGNED_INT, nullptr);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  if (opt.edges && m.edge_count > 0) {
-    glUniform1i(glGetUniformLocation(m.body_prog, "u_edges"), 1);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.edge_ibo);
-    glDrawElements(GL_LINES, m.edge_count, GL_UNSIGNED_INT, nullptr);
-  }
+  glDrawArrays(GL_TRIANGLES, 0, m.vertex_count);
 
   // Translucent water last: blended over what is below it, depth not written.
   if (m.water && !water.empty() && opt.water_alpha > 0) {
@@ -316,6 +315,7 @@ Image Renderer::draw(const RunFrame& frame, const std::vector<Rgb>& colours, con
     glBindVertexArray(m.water_vao);
     glBindBuffer(GL_ARRAY_BUFFER, m.water_vbo);
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof q, q);
+    glDisable(GL_CULL_FACE);  // seen from above or below
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);

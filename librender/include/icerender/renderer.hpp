@@ -1,10 +1,11 @@
 // The OSMesa renderer: one static vertex buffer holding every body's
-// body-frame vertices with its body index, triangle and edge index buffers,
-// and per frame one texture buffer of body poses and colours that the vertex
-// shader reads. So a frame costs one upload of 12 floats per body and two
-// draw calls, whatever the number of distinct shapes. Faces are flat-shaded
-// (normal from screen-space derivatives), edges drawn as dark lines, the
-// water surface as a translucent plane; 4x multisampling.
+// body-frame triangles with its body index, and per frame one texture
+// buffer of body poses and colours that the vertex shader reads. So a frame
+// costs one upload of 12 floats per body and one draw call, whatever the
+// number of distinct shapes. Faces are flat-shaded (normal from screen-space
+// derivatives) with dark anti-aliased polygon edges drawn in the fragment
+// shader (barycentric distance; faded on faces a few pixels across), back
+// faces culled, the water surface a translucent plane; 4x multisampling.
 #pragma once
 #include <memory>
 #include <vector>
@@ -18,7 +19,7 @@ namespace ice::render {
 
 struct DrawOptions {
   bool edges = true;
-  float edge_darkness = 0.45f;  // edge colour = face colour x (1 - darkness)
+  float edge_darkness = 0.55f;  // edge colour = face colour x (1 - darkness)
   Rgb background{1.0f, 1.0f, 1.0f};
   float water_alpha = 0.45f;
   double water_margin = 0.08;   // the water plane covers the scene box plus this fraction each side
