@@ -160,3 +160,28 @@ TEST_CASE("convex hull of random point clouds matches CGAL", "[geometry][hull][c
     CHECK(m.volume == Approx(CGAL::to_double(vol6 / 6)).epsilon(1e-12));
   }
 }
+
+TEST_CASE("near-coplanar neighbours of one sheet match CGAL", "[geometry][intersect][cgal]") {
+  // Hexagonal cells of a honeycomb sheet share top and bottom planes and
+  // walls. Push a neighbour into the cell by delta and turn it by a tiny
+  // angle: the volume must stay continuous through the coplanar rule.
+  const double s = 0.1, h = 0.045, apothem = s * std::sqrt(0.75);
+  const auto cell = ConvexPolyhedron::prism(test::regular_polygon(6, s, pi / 6), 0.0, h);  // flat walls at +-x
+  for (double delta : {0.0, 1e-14, 1e-11, 1e-7, 1e-3}) {
+    for (double angle : {0.0, 1e-13, 1e-10, 1e-6}) {
+      for (const Vec3& axis : {Vec3(Vec3::UnitZ()), Vec3(Vec3(0.3, 1.0, 0.2).normalized())}) {
+        const Mat3 R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+        const Vec3 c(2 * apothem - delta, 0.0, 0.0);
+        const auto b = cell.transformed(R, c);
+        const auto o = intersect(cell, b);
+        const auto ex = exact_overlap(cell, b);
+        INFO("delta " << delta << " angle " << angle << " axis " << axis.transpose() << ": kernel " << o.volume
+                      << ", CGAL " << ex.volume);
+        REQUIRE(std::isfinite(o.volume));
+        CHECK(o.volume >= 0.0);
+        // Absolute error allowed: the coplanar tolerance times the wall area.
+        CHECK(std::abs(o.volume - ex.volume) <= 1e-9 * ex.volume + 1e-12 * (2 * s * h) * (1.0 + 2 * apothem));
+      }
+    }
+  }
+}
