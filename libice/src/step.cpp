@@ -31,6 +31,7 @@ void Workspace::resize(const Model& m) {
   velocity_mid.assign(n, Vec3::Zero());
   angular_velocity_mid.assign(n, Vec3::Zero());
   kinetic.assign(n, 0.0);
+  gravity_potential.assign(n, 0.0);
   failures_this_step = 0;
 }
 

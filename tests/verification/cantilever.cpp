@@ -29,10 +29,10 @@ CantileverResult cantilever(int n, double dx, double b, double h) {
   // Load for a deflection of L/2000 (small deflection theory).
   const double unit = L * L * L / (3.0 * E * I) + L / (s.kappa * G * s.area);
   const double P = (L / 2000.0) / unit;
-  // Quasi-static: ramp over 30 periods of the first bending mode.
+  // Quasi-static: ramp over 10 periods of the first bending mode.
   const double mu = 930.0 * b * h;
   const double omega1 = 3.516 * std::sqrt(E * I / (mu * L * L * L * L));
-  const double ramp = 30.0 * 2.0 * pi / omega1;
+  const double ramp = 10.0 * 2.0 * pi / omega1;
   m.dt = recommended_time_step(m);
   State st = initial_state(m);
   Workspace w;

@@ -22,6 +22,27 @@ inline std::vector<int> add_chain(Model& m, int n, double dx, double b, double h
   return ids;
 }
 
+// A rectangular grid of nx x ny square boxes (side dx, height h) from
+// (0, 0) with beams between edge neighbours; id of cell (i, j) is
+// first + j * nx + i. Cells with i >= nx - driven_columns are driven.
+inline std::vector<int> add_grid(Model& m, int nx, int ny, double dx, double h, double density, double z_bottom,
+                                 int driven_columns = 0) {
+  std::vector<int> ids;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec3 lo(i * dx, j * dx, z_bottom), hi((i + 1) * dx, (j + 1) * dx, z_bottom + h);
+      const BodyKind kind = i >= nx - driven_columns ? BodyKind::driven : BodyKind::dynamic;
+      ids.push_back(add_body(m, ConvexPolyhedron::box(lo, hi), density, kind, BodyRole::ice));
+    }
+  const BeamSection s = rectangular_section(dx, h, dx);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (i + 1 < nx) add_beam(m, ids[j * nx + i], ids[j * nx + i + 1], s);
+      if (j + 1 < ny) add_beam(m, ids[j * nx + i], ids[(j + 1) * nx + i], s);
+    }
+  return ids;
+}
+
 // A model with only the stages a test asks for.
 inline Model bare_model(bool gravity, bool water, bool fracture) {
   Model m;

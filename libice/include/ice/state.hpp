@@ -23,6 +23,12 @@ struct ContactPair {
   double previous_volume = 0.0;           // V at the previous step (for dV/dt) [m^3]
   double previous_area = 0.0;             // contact area |S| at the previous step [m^2]
   double elastic_energy = 0.0;            // stored normal elastic energy of the pair [J]
+  // Crushing cut (docs/theory.md, "Contact"): the crushed body (0: a, 1: b,
+  // -1: none) is clipped by the plane cut_normal . x <= cut_offset, in that
+  // body's frame (centroid origin), while the pair touches.
+  std::int8_t cut_body = -1;
+  Vec3 cut_normal = Vec3::Zero();
+  double cut_offset = 0.0;
   bool touching = false;
 };
 
@@ -73,6 +79,7 @@ struct State {
   // Optional external forces at the body centroids [N] (test loads, user
   // loads); empty means none. Their work is EnergyLedger::external_work.
   std::vector<Vec3> external_force;
+  std::vector<Vec3> external_torque;  // optional, about the centroids [N m]; empty means none
 
   double pushed_length = 0.0;  // L: displacement of the driven boundary [m]
   EnergyLedger energy;

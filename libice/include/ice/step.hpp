@@ -38,7 +38,9 @@ struct Workspace {
   std::vector<Vec3> drag_force, drag_torque;    // per body: drag alone (ledger)
   std::vector<double> buoyancy_potential;       // per body [J]
   std::vector<Vec3> velocity_mid, angular_velocity_mid;  // per body: mean of the velocities before and after integrate
-  std::vector<double> kinetic;                  // per body: kinetic energy after integrate [J]
+  // Per body, at the step's time level t_n (positions before the update,
+  // the mean velocities): kinetic energy and gravity potential [J].
+  std::vector<double> kinetic, gravity_potential;
   std::int64_t failures_this_step = 0;          // beams that failed (intact -> cohesive) in this step
   void resize(const Model& m);
 };

@@ -11,7 +11,7 @@ void beam_forces(const Model& m, State& s, Workspace& w) {
   const bool fracture = m.switches.fracture;
   const FailureCriterion criterion = m.failure_criterion ? m.failure_criterion : &mixed_mode_failure;
   std::int64_t failures = 0;
-#pragma omp parallel for schedule(static) reduction(+ : failures)
+#pragma omp parallel for schedule(static) reduction(+ : failures) if (nb > parallel_threshold)
   for (int k = 0; k < nb; ++k) {
     if (s.bond[k] != BondState::intact) continue;
     const BeamCoefficients& c = m.beam_coef[k];

@@ -26,7 +26,7 @@ const char* kind_name(BodyKind k) {
 void check_finite(const Model& m, const State& s, const Workspace& w) {
   const int n = m.body_count();
   int bad = n;  // none
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     const Quat& q = s.orientation[i];
     const bool ok = finite(s.position[i]) && finite(s.velocity[i]) && finite(s.angular_velocity[i]) &&

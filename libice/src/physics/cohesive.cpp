@@ -18,7 +18,7 @@ namespace ice {
 
 void cohesive_links(const Model& m, State& s, Workspace& w) {
   const int nb = m.beam_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb > parallel_threshold)
   for (int k = 0; k < nb; ++k) {
     if (s.bond[k] == BondState::intact) continue;
     if (s.bond[k] == BondState::broken) {

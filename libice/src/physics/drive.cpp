@@ -6,7 +6,7 @@ namespace ice {
 
 void drive_bodies(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     if (m.kind[i] == BodyKind::driven) {
       s.velocity[i] = m.drive_velocity;

@@ -9,7 +9,7 @@ namespace ice {
 void gather_forces(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
   const bool water = m.switches.water && m.water.enabled;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     if (m.kind[i] == BodyKind::fixed) continue;
     Vec3 f = w.force[i], t = w.torque[i];
@@ -32,6 +32,10 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
   if (!s.external_force.empty()) {
     for (int i = 0; i < n; ++i)
       if (m.kind[i] == BodyKind::dynamic) w.force[i] += s.external_force[i];
+  }
+  if (!s.external_torque.empty()) {
+    for (int i = 0; i < n; ++i)
+      if (m.kind[i] == BodyKind::dynamic) w.torque[i] += s.external_torque[i];
   }
 }
 

@@ -8,7 +8,7 @@ void gravity_forces(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
   const bool on = m.switches.gravity;
   const double g = m.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     w.force[i] = (on && m.kind[i] == BodyKind::dynamic) ? Vec3(0.0, 0.0, -m.mass[i] * g) : Vec3::Zero();
     w.torque[i].setZero();

@@ -13,7 +13,7 @@ namespace ice {
 void integrate_bodies(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
   const double dt = m.dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     switch (m.kind[i]) {
       case BodyKind::dynamic: {
@@ -26,6 +26,7 @@ void integrate_bodies(const Model& m, State& s, Workspace& w) {
         const Vec3 Lb = m.inertia[i] * wb;
         const Vec3 wb_new = wb + dt * (m.inv_inertia[i] * (tb - wb.cross(Lb)));
         const Vec3 w_new = R * wb_new;  // = R(t+dt) wb_new: the increment is about wb_new itself
+        w.gravity_potential[i] = m.mass[i] * m.gravity * (s.position[i].z() - m.initial_position[i].z());
         s.velocity[i] = v_new;
         s.angular_velocity[i] = w_new;
         s.position[i] += dt * v_new;
@@ -38,7 +39,10 @@ void integrate_bodies(const Model& m, State& s, Workspace& w) {
         }
         w.velocity_mid[i] = 0.5 * (v_old + v_new);
         w.angular_velocity_mid[i] = 0.5 * (w_old + w_new);
-        w.kinetic[i] = 0.5 * m.mass[i] * v_new.squaredNorm() + 0.5 * wb_new.dot(m.inertia[i] * wb_new);
+        // Leapfrog: s.velocity holds half-step velocities, so the velocity
+        // at the time level of this step's forces is their mean.
+        const Vec3 wb_mid = 0.5 * (wb + wb_new);
+        w.kinetic[i] = 0.5 * m.mass[i] * w.velocity_mid[i].squaredNorm() + 0.5 * wb_mid.dot(m.inertia[i] * wb_mid);
         break;
       }
       case BodyKind::driven:
@@ -48,11 +52,13 @@ void integrate_bodies(const Model& m, State& s, Workspace& w) {
         w.velocity_mid[i] = m.drive_velocity;
         w.angular_velocity_mid[i].setZero();
         w.kinetic[i] = 0.0;
+        w.gravity_potential[i] = 0.0;
         break;
       case BodyKind::fixed:
         w.velocity_mid[i].setZero();
         w.angular_velocity_mid[i].setZero();
         w.kinetic[i] = 0.0;
+        w.gravity_potential[i] = 0.0;
         break;
     }
   }

@@ -1,8 +1,11 @@
 // The energy ledger (docs/theory.md, "Energy ledger"). Stored terms are
 // current values (potentials relative to t = 0), dissipated and input terms
-// are cumulative. Powers of velocity-dependent forces use the mean of the
-// velocities before and after the step, which makes them consistent with the
-// kinetic energy change of the integrator. Sums run serially in body and
+// are cumulative. The integrator is a leapfrog (s.velocity holds half-step
+// velocities), so every term is taken at the time level t_n of this step's
+// forces: potentials at the positions before the update, kinetic energy and
+// the powers of all forces with the mean of the velocities before and after
+// the update. This makes the ledger consistent with the integrator to
+// O(dt^2) (no drift). Sums run serially in body and
 // beam order (fixed for any thread count).
 #include "physics/stages.hpp"
 
@@ -14,16 +17,17 @@ void record_energy(const Model& m, State& s, Workspace& w) {
   const double dt = m.dt;
   const bool water = m.switches.water && m.water.enabled;
   double kinetic = 0.0, gravity = 0.0, buoyancy = 0.0, drag = 0.0, driven = 0.0, external = 0.0;
-  const bool has_external = !s.external_force.empty();
+  const bool has_external = !s.external_force.empty(), has_external_torque = !s.external_torque.empty();
   for (int i = 0; i < n; ++i) {
     kinetic += w.kinetic[i];
     if (m.kind[i] == BodyKind::dynamic) {
-      gravity += m.mass[i] * m.gravity * (s.position[i].z() - m.initial_position[i].z());
+      gravity += w.gravity_potential[i];
       if (water) {
         buoyancy += w.buoyancy_potential[i];
         drag -= dt * (w.drag_force[i].dot(w.velocity_mid[i]) + w.drag_torque[i].dot(w.angular_velocity_mid[i]));
       }
       if (has_external) external += dt * s.external_force[i].dot(w.velocity_mid[i]);
+      if (has_external_torque) external += dt * s.external_torque[i].dot(w.angular_velocity_mid[i]);
     } else if (m.kind[i] == BodyKind::driven) {
       // The boundary holds the body's velocity against the forces on it.
       driven -= dt * w.force[i].dot(m.drive_velocity);

@@ -9,6 +9,12 @@
 #define ICE_HAVE_CONTACT 1
 
 namespace ice {
+// Loops over fewer items than this run serially: a parallel region costs
+// more than it saves on tiny models. Results are identical either way.
+inline constexpr int parallel_threshold = 2048;
+}  // namespace ice
+
+namespace ice {
 
 void drive_bodies(const Model& m, State& s, Workspace& w);      // drive.cpp
 void beam_forces(const Model& m, State& s, Workspace& w);      // beam.cpp (intact beams, failure check)

@@ -56,7 +56,7 @@ void water_forces(const Model& m, State& s, Workspace& w) {
   const double rho = m.water.density, g = m.gravity;
   const double drag_factor = 0.5 * rho * m.water.drag_coefficient;
   const bool drag = drag_factor > 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
     Vec3 dforce = Vec3::Zero(), dtorque = Vec3::Zero();
