@@ -1,0 +1,140 @@
+// icefl as a user runs it: the outputs of a run file and of an ensemble, and
+// bad input that must give one error line, a non-zero exit and no file.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ice/run_file.hpp"
+#include "unit/io/tiny_model.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result icefl(const std::string& args) {
+  const std::string exe = std::string(ICE_BINARY_DIR) + "/bin/icefl";
+  REQUIRE(fs::exists(exe));  // built by `make build` / `make test`
+  Result r;
+  FILE* p = popen((exe + " " + args + " 2>&1").c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  while (size_t k = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
+  const int s = pclose(p);
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return r;
+}
+
+struct Dir {
+  fs::path path;
+  Dir() {
+    path = fs::temp_directory_path() / ("icefl_cli_" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  std::string operator/(const std::string& f) const { return (path / f).string(); }
+  std::size_t files() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), {})); }
+};
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// A run file with a sawtooth load of three teeth (two complete events).
+void write_run(const std::string& path, double offset) {
+  using namespace ice;
+  const Model m = test::tiny_model();
+  RunWriter w(path, m, "{}");
+  for (int i = 0; i < 123; ++i) {
+    State s = test::tiny_state(m, 0);
+    s.time = 0.1 * i;
+    s.pushed_length = 0.05 * s.time;
+    const double F = offset + 10.0 + (90.0 + 50.0 * (i / 41)) * (i % 41) / 40.0;
+    s.structure_force = {Vec3(-F, 0.0, -0.5 * F)};
+    w.write_sample(m, s);
+  }
+  w.set_status("complete");
+  w.close();
+}
+
+void expect_one_error_line(const Result& r, int status, const std::string& fragment) {
+  CAPTURE(r.output);
+  CHECK(r.status == status);
+  CHECK(lines(r.output) == 1);
+  CHECK(r.output.rfind("icefl: error: ", 0) == 0);
+  CHECK(r.output.find(fragment) != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("icefl: help, a run's outputs, an ensemble envelope", "[regression][icefl]") {
+  Dir d;
+  const Result help = icefl("--help");
+  CHECK(help.status == 0);
+  CHECK(help.output.find("envelope") != std::string::npos);
+  CHECK(help.output.find("[N]") != std::string::npos);
+  CHECK(help.output.find("[m]") != std::string::npos);
+
+  write_run(d / "a.h5", 0.0);
+  write_run(d / "b.h5", 30.0);
+  const Result r = icefl(d / "a.h5" + " -o " + d / "fl.csv" + " --stats --events --plot " + d / "fl.png");
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("2 peak events") != std::string::npos);
+  for (const char* f : {"fl.csv", "fl.stats.json", "fl.events.csv", "fl.events.json", "fl.png"})
+    CHECK(fs::file_size(d / f) > 0);
+
+  const Result e = icefl("envelope " + d / "a.h5" + " " + d / "b.h5" + " -o " + d / "env.csv" + " --plot " +
+                         d / "env.svg");
+  CAPTURE(e.output);
+  REQUIRE(e.status == 0);
+  std::ifstream env(d / "env.csv");
+  std::string header, first;
+  std::getline(env, header);
+  std::getline(env, first);
+  CHECK(header == "L_m,F_min_N,F_max_N,F_mean_N,runs");
+  CHECK(first == "0,10,40,25,2");  // L = 0: F = 10 N and 40 N
+  CHECK(fs::file_size(d / "env.runs.csv") > 0);
+  CHECK(fs::file_size(d / "env.svg") > 0);
+}
+
+TEST_CASE("icefl: bad input is one error line, a non-zero exit and no output", "[regression][icefl]") {
+  Dir d;
+  const std::string out = " -o " + d / "fl.csv" + " --stats --events";
+  std::ofstream(d / "text.h5") << "not HDF5\n";
+  expect_one_error_line(icefl(d / "text.h5" + out), 1, "not a readable HDF5 file");
+  expect_one_error_line(icefl(d / "missing.h5" + out), 1, "missing.h5");
+  {
+    ice::h5::File f = ice::h5::File::create(d / "foreign.h5");
+    f.write("/x", std::vector<double>{1, 2});
+  }
+  expect_one_error_line(icefl(d / "foreign.h5" + out), 1, "not an icesim run file");
+  write_run(d / "good.h5", 0.0);
+  {
+    std::ifstream in(d / "good.h5", std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    std::ofstream(d / "cut.h5", std::ios::binary) << bytes.str().substr(0, bytes.str().size() / 2);
+  }
+  expect_one_error_line(icefl(d / "cut.h5" + out), 1, "cut.h5");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --structure cone"), 1, "no structure 'cone'");
+  expect_one_error_line(icefl(d / "good.h5" + " -o " + d / "no/such/folder/fl.csv"), 1, "does not exist");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --plot " + d / "fl.gif"), 1, ".png or .svg");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --resample -1"), 2, "--resample");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --no-such-option"), 2, "--no-such-option");
+  expect_one_error_line(icefl(d / "good.h5"), 1, "no output file");
+  CHECK(d.files() == 4);  // the four input files only
+}
