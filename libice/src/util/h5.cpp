@@ -78,7 +78,11 @@ File File::open_read(const std::string& path) {
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error("'" + path + "' is not a readable HDF5 file");
   File f;
   f.path_ = path;
-  f.h_ = Handle(check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+  // Readers do not take HDF5's file lock, so a run can be inspected (up to
+  // its last flush) while icesim is still writing it.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_file_locking(fapl.id(), false, true);
+  f.h_ = Handle(check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id()),
                          "cannot open HDF5 file '" + path + "' (truncated or damaged?)"));
   return f;
 }
