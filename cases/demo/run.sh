@@ -2,7 +2,7 @@
 # The `make demo` driver: bash cases/demo/run.sh BIN_DIR OUT_DIR
 # Builds a coarse mesh of the Saarinen (2000) sheet and runs a short, coarse
 # version of cases/saarinen2000/case.json (DEMO_UNTIL seconds of simulated
-# time, default 4 s; a few minutes of wall time at most), then prints where
+# time, default 2 s; a few minutes of wall time at most), then prints where
 # the output went. Later steps (F-L analysis, rendering) append below.
 set -euo pipefail
 
@@ -10,8 +10,8 @@ BIN=${1:?usage: run.sh BIN_DIR OUT_DIR}
 OUT=${2:?usage: run.sh BIN_DIR OUT_DIR}
 HERE=$(cd "$(dirname "$0")" && pwd)
 CASE="$HERE/../saarinen2000/case.json"
-UNTIL=${DEMO_UNTIL:-4}
-THREADS=${DEMO_THREADS:-0}   # 0: all cores
+UNTIL=${DEMO_UNTIL:-2}
+THREADS=${DEMO_THREADS:-1}   # 0: all cores (1 is more predictable on a busy machine)
 
 mkdir -p "$OUT"
 for tool in icemesh icesim; do

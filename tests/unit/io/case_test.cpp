@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+
 #include "ice/case.hpp"
 
 using namespace ice;
@@ -135,5 +137,28 @@ TEST_CASE("case: edit distance", "[io][case]") {
 }
 
 TEST_CASE("case: the shipped cases parse", "[io][case]") {
-  for (const char* p : {"/cases/saarinen2000/case.json"}) CHECK_NOTHROW(load_case(std::string(ICE_SOURCE_DIR) + p));
+  std::vector<std::string> cases = {std::string(ICE_SOURCE_DIR) + "/cases/saarinen2000/case.json"};
+  for (const auto& e : std::filesystem::directory_iterator(std::string(ICE_SOURCE_DIR) + "/cases/verify"))
+    if (e.path().extension() == ".json") cases.push_back(e.path().string());
+  CHECK(cases.size() >= 5);
+  for (const auto& p : cases) {
+    INFO(p);
+    CHECK_NOTHROW(load_case(p));
+  }
+  // The Saarinen case holds the paper's Table 1 values.
+  const Case c = load_case(cases[0]);
+  CHECK(c.ice_thickness == 0.045);
+  CHECK(c.mesh.width == 4.6);
+  CHECK(c.mesh.length == 17.5);
+  CHECK(c.ice_density == 930.0);
+  CHECK(c.drive.speed == 0.05);
+  CHECK(c.dt == 1e-4);
+  CHECK(c.duration == 330.0);
+  CHECK(c.beams.youngs_modulus == 70e6);
+  CHECK(c.contact.friction_ice_structure == 0.07);
+  REQUIRE(c.structures.size() == 1);
+  CHECK(c.structures[0].angle_deg == 50.0);
+  CHECK(c.structures[0].width == 4.6);
+  CHECK(c.ice_cover.enabled);
+  CHECK(c.ice_cover.gap == c.ice_thickness);
 }
