@@ -94,9 +94,12 @@ double outline_area(const Outline& outline);  // outer minus holes [m^2]
 //    largest move is below lloyd_tolerance * l, l = sqrt(area / n);
 //  - cells clipped to the outline. Convex outlines give exactly n convex
 //    cells. A non-convex outer polygon is cut into convex pieces and a cell
-//    spanning pieces is split where the union would not be convex (the
-//    generator count is then lowered so the cell count still equals
-//    options.elements). A cell cut by a (convex) hole is cut along the chord
+//    spanning pieces is split where the union would not be convex: a cell
+//    around a reflex corner is cut in two through the corner, in the
+//    direction that leaves the larger smaller half. The generator count is
+//    then lowered and the CVT redone until the cell count is n (an error
+//    after 8 tries with options.elements; accepted with element_size).
+//    A cell cut by a (convex) hole is cut along the chord
 //    between the two points where its boundary meets the hole, so the meshed
 //    hole is the polygon inscribed through those points (stored in
 //    SheetMesh::outline);

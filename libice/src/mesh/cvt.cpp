@@ -317,7 +317,8 @@ SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
     t = tessellate(region, generators, opt, std::sqrt(area / generators));
     lat = build_lattice(t.parts, 1e-6 * l, static_cast<int>(outline.holes.size()));
     const int got = static_cast<int>(lat.cells.size());
-    if (got == n || opt.elements == 0) break;
+    if (got == n) break;
+    if (attempt >= 8 && opt.elements == 0) break;  // --element-size: n is a target, not a promise
     if (attempt >= 8)
       throw Error("could not split this non-convex outline into exactly " + std::to_string(n) +
                   " convex elements (got " + std::to_string(got) + "); try another count or --element-size");
