@@ -1,35 +1,101 @@
 // The submerged part of a body below the still water surface, in the body
-// frame, with the fast paths for bodies wholly dry or wholly submerged
-// (docs/theory.md, "Water"). Shared by the water stage and finalize() so the
-// buoyancy potential at t = 0 is computed exactly as in the run.
+// frame (docs/theory.md, "Water"): one pass over the body's faces clips each
+// at the waterline and sums, exactly, the submerged volume and its centroid
+// (divergence theorem with the reference point on the water plane, so the
+// cut face adds nothing) and, for drag, each face's submerged area and
+// centroid. Fast paths for bodies wholly dry or wholly submerged. Shared by
+// the water stage and finalize() so the buoyancy potential at t = 0 is the
+// same computation as in the run.
 #pragma once
 #include "ice/geometry.hpp"
 #include "ice/model.hpp"
 
 namespace ice {
 
-// Body at position p with rotation R (body -> world). Returns the submerged
-// volume and its centroid in the body frame.
-inline ClippedVolume submerged_part(const Model& m, int body, const Mat3& R, const Vec3& p) {
-  const double depth_of_centroid = m.water.surface_z - p.z();  // > 0: centroid below the surface
+struct Submerged {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();  // body frame
+  bool wholly = false;           // wholly submerged (faces are the precomputed ones)
+};
+
+inline constexpr int max_waterline_face_vertices = 64;
+
+// face(f, area, centroid) is called for every face with a submerged part
+// (body frame), unless the body is wholly submerged (then the caller uses
+// Model::face_area / face_centroid).
+template <class FaceFn>
+inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const Vec3& p, FaceFn&& face) {
+  Submerged s;
+  const double offset = m.water.surface_z - p.z();  // the plane up . x = offset in body axes
   const double r = m.radius[body];
-  if (depth_of_centroid >= r) {  // wholly submerged
-    ClippedVolume c;
-    c.volume = m.volume[body];
-    return c;  // centroid at the body origin
+  if (offset >= r) {
+    s.volume = m.volume[body];
+    s.wholly = true;
+    return s;
   }
-  if (depth_of_centroid <= -r) return {};  // wholly dry
-  // The water half-space z <= surface_z in body coordinates:
-  // (R^T ez) . x <= surface_z - p_z.
-  Plane h;
-  h.normal = R.row(2).transpose();
-  h.offset = depth_of_centroid;
-  return clipped_volume(m.shape[body], h);
+  if (offset <= -r) return s;
+  const ConvexPolyhedron& shape = m.shape[body];
+  const Vec3 up = R.row(2).transpose();
+  const Vec3 o = offset * up;  // reference point on the plane
+  double volume = 0.0;
+  Vec3 moment = Vec3::Zero();
+  double dist[max_waterline_face_vertices];
+  Vec3 poly[2 * max_waterline_face_vertices];
+  const int nf = static_cast<int>(shape.faces.size());
+  for (int f = 0; f < nf; ++f) {
+    const auto& loop = shape.faces[f];
+    const int nv = static_cast<int>(loop.size());
+    if (nv > max_waterline_face_vertices) throw Error("water: a face with more than 64 vertices");
+    bool any_wet = false, any_dry = false;
+    for (int k = 0; k < nv; ++k) {
+      dist[k] = up.dot(shape.vertices[loop[k]]) - offset;
+      any_wet |= dist[k] < 0.0;
+      any_dry |= dist[k] > 0.0;
+    }
+    if (!any_wet) continue;
+    int n = 0;
+    if (!any_dry) {
+      for (int k = 0; k < nv; ++k) poly[n++] = shape.vertices[loop[k]];
+    } else {
+      for (int k = 0; k < nv; ++k) {
+        const int k1 = k + 1 == nv ? 0 : k + 1;
+        const double di = dist[k], dj = dist[k1];
+        const Vec3& vi = shape.vertices[loop[k]];
+        if (di <= 0.0) poly[n++] = vi;
+        if ((di < 0.0 && dj > 0.0) || (di > 0.0 && dj < 0.0)) {
+          const double t = di / (di - dj);
+          poly[n++] = vi + t * (shape.vertices[loop[k1]] - vi);
+        }
+      }
+    }
+    if (n < 3) continue;
+    const Vec3& normal = shape.planes[f].normal;
+    double area = 0.0;
+    Vec3 area_moment = Vec3::Zero();
+    const Vec3 p0 = poly[0];
+    const double h0 = (p0 - o).dot(normal);  // height of the fan's apex over the face plane
+    for (int k = 1; k + 1 < n; ++k) {
+      const double a = 0.5 * (poly[k] - p0).cross(poly[k + 1] - p0).dot(normal);
+      const Vec3 sum = p0 + poly[k] + poly[k + 1];
+      area += a;
+      area_moment += a * sum;
+      // Tetrahedron (o, p0, pk, pk+1): volume a h0 / 3, centroid (o + sum) / 4.
+      const double v = a * h0 / 3.0;
+      volume += v;
+      moment += v * (o + sum);
+    }
+    if (area > 0.0) face(f, area, Vec3(area_moment / (3.0 * area)));
+  }
+  if (volume > 0.0) {
+    s.volume = volume;
+    s.centroid = moment / (4.0 * volume);
+  }
+  return s;
 }
 
 // Potential of the buoyancy field of that submerged part [J]:
 // rho_w g V_sub (z_s - z_c), so that -grad gives rho_w g V_sub upwards.
-inline double buoyancy_potential_of(const Model& m, const ClippedVolume& sub, const Mat3& R, const Vec3& p) {
+inline double buoyancy_potential_of(const Model& m, const Submerged& sub, const Mat3& R, const Vec3& p) {
   if (!(sub.volume > 0.0)) return 0.0;
   const double zc = p.z() + R.row(2).dot(sub.centroid);
   return m.water.density * m.gravity * sub.volume * (m.water.surface_z - zc);

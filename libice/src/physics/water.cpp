@@ -2,54 +2,14 @@
 // exact waterline clipping of each dynamic body, and quadratic drag per
 // submerged face moving into the water,
 //   f = -1/2 rho_w C_d A_f max(0, v_f . n)^2 n   at the face's (submerged) centroid,
-// where A_f and the centroid are those of the face's submerged part.
+// where A_f and the centroid are those of the face's submerged part. One
+// pass over the faces gives both (model/water_line.hpp).
 #include <cmath>
 
 #include "model/water_line.hpp"
 #include "physics/stages.hpp"
 
 namespace ice {
-
-namespace {
-
-constexpr int max_face_vertices = 64;
-
-struct SubmergedFace {
-  double area = 0.0;
-  Vec3 centroid = Vec3::Zero();
-};
-
-// Submerged part of a face (polygon loop) given the vertices' signed
-// distances to the water plane (<= 0: submerged), in the body frame.
-SubmergedFace clip_face(const ConvexPolyhedron& p, const std::vector<int>& loop, const double* dist) {
-  Vec3 poly[2 * max_face_vertices];
-  int n = 0;
-  const int nv = static_cast<int>(loop.size());
-  for (int k = 0; k < nv && n < 2 * max_face_vertices - 1; ++k) {
-    const int i = loop[k], j = loop[(k + 1) % nv];
-    const double di = dist[k], dj = dist[(k + 1) % nv];
-    if (di <= 0.0) poly[n++] = p.vertices[i];
-    if ((di < 0.0 && dj > 0.0) || (di > 0.0 && dj < 0.0)) {
-      const double t = di / (di - dj);
-      poly[n++] = p.vertices[i] + t * (p.vertices[j] - p.vertices[i]);
-    }
-  }
-  SubmergedFace f;
-  if (n < 3) return f;
-  Vec3 moment = Vec3::Zero();
-  double total = 0.0;
-  for (int k = 1; k + 1 < n; ++k) {
-    const Vec3 t = 0.5 * (poly[k] - poly[0]).cross(poly[k + 1] - poly[0]);
-    const double a = t.norm();
-    total += a;
-    moment += a * (poly[0] + poly[k] + poly[k + 1]) / 3.0;
-  }
-  f.area = total;
-  if (total > 0.0) f.centroid = moment / total;
-  return f;
-}
-
-}  // namespace
 
 void water_forces(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
@@ -64,53 +24,32 @@ void water_forces(const Model& m, State& s, Workspace& w) {
     if (m.kind[i] == BodyKind::dynamic) {
       const Mat3& R = w.rotation[i];
       const Vec3& p = s.position[i];
-      const ClippedVolume sub = submerged_part(m, i, R, p);
+      // Drag in body axes (no per-face rotation): v_b, omega_b.
+      const Vec3 vb = R.transpose() * s.velocity[i];
+      const Vec3 wb = R.transpose() * s.angular_velocity[i];
+      const int f0 = m.face_start[i];
+      Vec3 dforce_b = Vec3::Zero(), dtorque_b = Vec3::Zero();
+      // Drag of one face with submerged area A and centroid c (body frame).
+      auto face_drag = [&](int f, double A, const Vec3& c) {
+        const Vec3& nrm = m.face_normal[f0 + f];
+        const double vn = (vb + wb.cross(c)).dot(nrm);
+        if (vn <= 0.0) return;
+        const Vec3 fd = (-drag_factor * A * vn * vn) * nrm;
+        dforce_b += fd;
+        dtorque_b += c.cross(fd);
+      };
+      const Submerged sub = drag ? submerged_part(m, i, R, p, face_drag)
+                                 : submerged_part(m, i, R, p, [](int, double, const Vec3&) {});
       if (sub.volume > 0.0) {
+        if (drag && sub.wholly)
+          for (int f = 0; f < m.face_start[i + 1] - f0; ++f) face_drag(f, m.face_area[f0 + f], m.face_centroid[f0 + f]);
+        dforce = R * dforce_b;
+        dtorque = R * dtorque_b;
         const Vec3 arm = R * sub.centroid;
         const Vec3 fb(0.0, 0.0, rho * g * sub.volume);
-        force += fb;
-        torque += arm.cross(fb);
+        force = fb + dforce;
+        torque = arm.cross(fb) + dtorque;
         potential = buoyancy_potential_of(m, sub, R, p);
-        if (drag) {
-          const ConvexPolyhedron& shape = m.shape[i];
-          const Vec3 up = R.row(2).transpose();  // world z in body axes
-          const double offset = m.water.surface_z - p.z();
-          const bool submerged = offset >= m.radius[i];
-          const Vec3& v = s.velocity[i];
-          const Vec3& om = s.angular_velocity[i];
-          const int f0 = m.face_start[i];
-          for (std::size_t f = 0; f < shape.faces.size(); ++f) {
-            const auto& loop = shape.faces[f];
-            double area = m.face_area[f0 + f];
-            Vec3 centroid = m.face_centroid[f0 + f];
-            if (!submerged) {
-              double dist[max_face_vertices];
-              const int nv = static_cast<int>(loop.size());
-              if (nv > max_face_vertices) continue;  // never for ice prisms; documented limit
-              bool any_dry = false, any_wet = false;
-              for (int k = 0; k < nv; ++k) {
-                dist[k] = up.dot(shape.vertices[loop[k]]) - offset;
-                any_dry |= dist[k] > 0.0;
-                any_wet |= dist[k] < 0.0;
-              }
-              if (!any_wet) continue;
-              if (any_dry) {
-                const SubmergedFace sf = clip_face(shape, loop, dist);
-                area = sf.area;
-                centroid = sf.centroid;
-              }
-            }
-            const Vec3 nrm = R * m.face_normal[f0 + f];
-            const Vec3 r = R * centroid;
-            const double vn = (v + om.cross(r)).dot(nrm);
-            if (vn <= 0.0 || !(area > 0.0)) continue;
-            const Vec3 fd = (-drag_factor * area * vn * vn) * nrm;
-            dforce += fd;
-            dtorque += r.cross(fd);
-          }
-          force += dforce;
-          torque += dtorque;
-        }
       }
     }
     w.water_force[i] = force;
