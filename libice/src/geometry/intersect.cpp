@@ -118,6 +118,31 @@ struct SideMasks {
   double d[kMaxEntries];     // d[v * nq + j], vertex-major
 };
 
+// The planes of a body as columns (structure of arrays), so that the
+// distances of one point to all planes vectorise.
+struct PlaneColumns {
+  const double *nx, *ny, *nz, *off;
+  int n = 0;
+  void set(const ConvexPolyhedron& q, double* buf) {  // buf holds 4 x planes
+    n = static_cast<int>(q.planes.size());
+    double* w[4] = {buf, buf + n, buf + 2 * n, buf + 3 * n};
+    for (int j = 0; j < n; ++j) {
+      w[0][j] = q.planes[j].normal.x();
+      w[1][j] = q.planes[j].normal.y();
+      w[2][j] = q.planes[j].normal.z();
+      w[3][j] = q.planes[j].offset;
+    }
+    nx = w[0], ny = w[1], nz = w[2], off = w[3];
+  }
+};
+
+// Signed distances of x to every plane. Not inlined: both intersection paths
+// call this one function, so their distances are the same bits.
+[[gnu::noinline]] void distances_to_planes(const PlaneColumns& c, const Vec3& x, double* d) {
+  const double px = x.x(), py = x.y(), pz = x.z();
+  for (int j = 0; j < c.n; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
+}
+
 // Bits of the sign tests of d[0..n) (n <= 64): d > 0, d >= 0, |d| <= eps.
 inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_t& nonneg, uint64_t& near) {
   out = nonneg = near = 0;
@@ -141,10 +166,12 @@ inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_
 
 void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, double eps, SideMasks& s) {
   const int np = static_cast<int>(p.vertices.size()), nq = static_cast<int>(q.planes.size());
+  PlaneColumns cols;
+  double buf[4 * kMaxFaces];
+  cols.set(q, buf);
   for (int v = 0; v < np; ++v) {
-    const Vec3 x = p.vertices[v];
     double* dv = s.d + static_cast<size_t>(v) * nq;
-    for (int j = 0; j < nq; ++j) dv[j] = q.planes[j].signed_distance(x);
+    distances_to_planes(cols, p.vertices[v], dv);
     sign_bits(dv, nq, eps, s.out[v], s.nonneg[v], s.near[v]);
   }
   const int nf = static_cast<int>(p.faces.size());
@@ -217,10 +244,14 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
 
 // d[j * np + v]: distance of p's vertex v to q's plane j.
 std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
-  const size_t np = p.vertices.size();
-  std::vector<double> d(q.planes.size() * np);
-  for (size_t j = 0; j < q.planes.size(); ++j)
-    for (size_t v = 0; v < np; ++v) d[j * np + v] = q.planes[j].signed_distance(p.vertices[v]);
+  const size_t np = p.vertices.size(), nq = q.planes.size();
+  std::vector<double> d(nq * np), buf(4 * nq), dv(nq);
+  PlaneColumns cols;
+  cols.set(q, buf.data());
+  for (size_t v = 0; v < np; ++v) {
+    distances_to_planes(cols, p.vertices[v], dv.data());
+    for (size_t j = 0; j < nq; ++j) d[j * np + v] = dv[j];
+  }
   return d;
 }
 
