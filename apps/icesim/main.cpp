@@ -42,8 +42,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     output_given = app.count("--output") > 0;
     if (o.case_path.empty() && o.resume.empty()) throw CLI::RequiredError("case (or --resume)");
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "icesim: error: " << e.what() << " (see icesim --help)\n";
+    return 2;
   }
   if (!o.resume.empty() && !output_given) o.output.clear();  // the checkpoint's output
   o.progress = !quiet;

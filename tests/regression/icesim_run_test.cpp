@@ -157,6 +157,14 @@ TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run"
 
   require_same_datasets(d / "straight.ckpt.h5", d / "split.ckpt.h5", state_sets);
   require_same_datasets(d / "straight.h5", d / "split.h5", run_sets);
+
+  // Checkpointing after every step (a tiny wall-clock interval) does not change the results.
+  RunOptions every = options(d, "every.h5", 0.03, sink);
+  every.sets = variant;
+  every.sets.push_back("output.checkpoint_interval=1e-9");
+  REQUIRE(run_case(every).status == "complete");
+  require_same_datasets(d / "straight.ckpt.h5", d / "every.ckpt.h5", state_sets);
+  require_same_datasets(d / "straight.h5", d / "every.h5", run_sets);
   // And the resumed run can be extended further from its final checkpoint.
   RunOptions third = second;
   third.until = 0.035;
