@@ -330,7 +330,11 @@ SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
   m.thickness = opt.thickness;
   m.outline = outline;
   for (size_t j = 0; j < outline.holes.size(); ++j) {
-    if (lat.holes[j].size() >= 3) m.outline.holes[j] = lat.holes[j];
+    // Fewer than 6 cells around a hole would mesh it as a triangle or so.
+    if (lat.holes[j].size() < 6)
+      throw Error("hole " + std::to_string(j) + " is met by only " + std::to_string(lat.holes[j].size()) +
+                  " cell edges; use smaller elements (at least 6 around the hole)");
+    m.outline.holes[j] = lat.holes[j];
   }
   m.cells = std::move(lat.cells);
   m.generators = std::move(t.generators);

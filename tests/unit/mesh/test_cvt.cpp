@@ -366,6 +366,9 @@ TEST_CASE("bad input is rejected with ice::Error", "[mesh]") {
   o.thickness = 0;
   CHECK_THROWS_AS(make_sheet_mesh(rect_outline(1, 3), o), Error);
   o.thickness = 0.05;
+  o.element_size = 0.25;
+  CHECK_THROWS_WITH(make_sheet_mesh(ring_outline(0.1, 3.0, 64), o), Catch::Contains("use smaller elements"));
+  o.element_size = 0.1;
   o.regions["x"] = "q<1";
   CHECK_THROWS_AS(make_sheet_mesh(rect_outline(1, 3), o), Error);
 }
