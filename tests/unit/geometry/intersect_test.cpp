@@ -244,3 +244,57 @@ TEST_CASE("many-sided prisms take the general path and match closed forms", "[ge
   const auto box = ConvexPolyhedron::box(Vec3(-0.2, -0.2, 0.3), Vec3(0.2, 0.2, 0.9));
   CHECK(intersect(b, box).volume == Approx(0.16 * 0.6).epsilon(1e-12));
 }
+
+TEST_CASE("grid-aligned boxes under a common rotation: coplanar faces only up to rounding", "[geometry][intersect]") {
+  // Boxes with corners on a 0.25 m grid share face planes, edges and
+  // vertices with each other. Rotated together, the shared planes agree only
+  // to rounding; the overlap must still be the closed-form product of the
+  // interval overlaps, with no NaN and no double-counted face.
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<int> g(0, 4);
+  auto random_box = [&]() {
+    Vec3 lo, hi;
+    for (int i = 0; i < 3; ++i) {
+      int a = g(rng), b = g(rng);
+      while (b == a) b = g(rng);
+      lo[i] = 0.25 * std::min(a, b);
+      hi[i] = 0.25 * std::max(a, b);
+    }
+    return std::pair{lo, hi};
+  };
+  int coplanar_pairs = 0;
+  for (int k = 0; k < 300; ++k) {
+    const auto [alo, ahi] = random_box();
+    const auto [blo, bhi] = random_box();
+    double expected = 1.0;
+    Vec3 centre;
+    for (int i = 0; i < 3; ++i) {
+      const double lo = std::max(alo[i], blo[i]), hi = std::min(ahi[i], bhi[i]);
+      expected *= std::max(0.0, hi - lo);
+      centre[i] = 0.5 * (lo + hi);
+      coplanar_pairs += alo[i] == blo[i] || ahi[i] == bhi[i] || alo[i] == bhi[i] || ahi[i] == blo[i];
+    }
+    // S_A in the boxes' frame: A's face at ahi[i] (alo[i]) lies on the
+    // overlap when it is inside B's slab, a coplanar face counting on A.
+    Vec3 s_a = Vec3::Zero();
+    if (expected > 0.0)
+      for (int i = 0; i < 3; ++i) {
+        const double area = expected / (std::min(ahi[i], bhi[i]) - std::max(alo[i], blo[i]));
+        if (blo[i] < ahi[i] && ahi[i] <= bhi[i]) s_a[i] += area;
+        if (blo[i] <= alo[i] && alo[i] < bhi[i]) s_a[i] -= area;
+      }
+    const Mat3 R = k % 3 == 0 ? Mat3::Identity() : test::random_rotation(rng);
+    const Vec3 t(3.0, -1.0, 0.5);
+    const auto a = ConvexPolyhedron::box(alo, ahi).transformed(R, t);
+    const auto b = ConvexPolyhedron::box(blo, bhi).transformed(R, t);
+    const auto o = intersect(a, b);
+    INFO("pair " << k << " expected " << expected << " got " << o.volume);
+    REQUIRE(finite(o));
+    CHECK(std::abs(o.volume - expected) <= 1e-12);
+    CHECK((o.area_vector_a - R * s_a).norm() <= 1e-12);
+    if (expected > 1e-9) CHECK((o.centroid - (R * centre + t)).norm() < 1e-11);
+    const auto r = intersect(b, a);
+    CHECK(std::abs(r.volume - expected) <= 1e-12);
+  }
+  CHECK(coplanar_pairs > 300);
+}
