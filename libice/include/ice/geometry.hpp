@@ -59,11 +59,15 @@ struct MassProperties {
 MassProperties mass_properties(const ConvexPolyhedron& p);
 
 // The part of p inside the half-space (signed_distance <= 0). Empty
-// polyhedron (no vertices) when p lies wholly outside.
+// polyhedron (no vertices) when p lies wholly outside; p itself when wholly
+// inside. Vertices within 1e-12 of the position scale of the plane are
+// snapped onto it. Allocates (builds topology); buoyancy uses clipped_volume.
 ConvexPolyhedron clip(const ConvexPolyhedron& p, const Plane& h);
 
 // Volume, centroid and cut-face area of the part of p inside the half-space,
-// without building the clipped polyhedron (fast path used for buoyancy).
+// without building the clipped polyhedron (fast path used for buoyancy; no
+// heap allocation for up to 64 vertices). Wholly outside: all zero. Wholly
+// inside: p's volume and centroid, cut_area 0.
 struct ClippedVolume {
   double volume = 0.0;
   Vec3 centroid = Vec3::Zero();
