@@ -47,6 +47,14 @@ struct IceCoverSpec {
   int blocks = 1;        // blocks per side along x
 };
 
+// A constant external force on a set of ice cells from t = 0 (verification
+// loads): `force` is the total, split equally over the cells and applied at
+// their centroids.
+struct LoadSpec {
+  std::string region;           // mesh region name or cell predicate
+  Vec3 force = Vec3::Zero();    // total [N]
+};
+
 struct MeshSpec {
   std::string file;      // mesh file (resolved to an absolute path); empty: generate
   std::string shape = "rect";  // rect, disc, ring
@@ -84,6 +92,7 @@ struct Case {
   DriveSpec drive;
   IceCoverSpec ice_cover;
   std::vector<StructureSpec> structures;
+  std::vector<LoadSpec> loads;
   MeshSpec mesh;
   OutputSpec output;
 };

@@ -32,6 +32,10 @@ Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary = 
 // The driven cells of a mesh for the case's drive settings (sorted).
 std::vector<int> driven_cells(const Case& c, const SheetMesh& mesh);
 
+// The case's external loads per body (State::external_force); empty when
+// the case has none.
+std::vector<Vec3> external_forces(const Case& c, const SheetMesh& mesh, const Model& m);
+
 struct TimeStepChoice {
   double limit = 0.0;      // stable_time_step(model) [s]
   double dt = 0.0;         // chosen [s]

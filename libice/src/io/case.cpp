@@ -37,6 +37,7 @@ const char* const defaults_text = R"({
   "hold": {"region": ""},
   "ice_cover": {"enabled": false, "gap": 0.0, "width": 1.0, "blocks": 1},
   "structures": [],
+  "loads": [],
   "mesh": {"file": "", "shape": "rect", "width": 4.6, "length": 17.5, "radius": 0.0, "inner_radius": 0.0,
            "elements": 1422, "element_size": 0.0, "seed": 1, "lloyd_tolerance": 1.0e-3,
            "lloyd_max_iterations": 500},
@@ -53,6 +54,10 @@ const char* const structure_defaults_text = R"({
            "x": 0.0, "y": 0.0, "gap": 0.01, "top": 0.5, "bottom": -0.5, "segments": 32}
 })";
 
+const json& load_defaults() {
+  static const json j = json::parse(R"({"region": "", "force": [0.0, 0.0, 0.0]})");
+  return j;
+}
 const json& defaults() {
   static const json j = json::parse(defaults_text);
   return j;
@@ -77,6 +82,7 @@ std::vector<std::string> all_paths() {
   collect_paths(defaults(), "", out);
   for (auto it = structure_defaults().begin(); it != structure_defaults().end(); ++it)
     for (auto k = it.value().begin(); k != it.value().end(); ++k) out.push_back("structures.N." + k.key());
+  for (auto k = load_defaults().begin(); k != load_defaults().end(); ++k) out.push_back("loads.N." + k.key());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -131,6 +137,11 @@ class Checker {
         if (!def.contains(it.key())) unknown_key(path, it.key(), def);
         check(it.value(), def[it.key()], join(path, it.key()));
       }
+      return;
+    }
+    if (path == "loads") {
+      if (!user.is_array()) fail("key 'loads' must be a list [...]");
+      for (size_t i = 0; i < user.size(); ++i) check(user[i], load_defaults(), "loads." + std::to_string(i));
       return;
     }
     if (def.is_array() && path != "structures") {  // a fixed-length vector of numbers
@@ -231,7 +242,15 @@ class Checker {
 json resolve(const json& user) {
   json out = defaults();
   for (auto it = user.begin(); it != user.end(); ++it) {
-    if (it.key() == "structures") {
+    if (it.key() == "loads") {
+      json list = json::array();
+      for (const auto& l : it.value()) {
+        json e = load_defaults();
+        for (auto k = l.begin(); k != l.end(); ++k) e[k.key()] = k.value();
+        list.push_back(e);
+      }
+      out["loads"] = list;
+    } else if (it.key() == "structures") {
       json list = json::array();
       for (const auto& s : it.value()) {
         json e = structure_defaults()[s["type"].get<std::string>()];
@@ -424,6 +443,17 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
         c.fail("key '" + p + ".top' is above the cone's apex (waterline_radius x tan(angle_deg))");
     }
     k.structures.push_back(st);
+  }
+
+  for (size_t i = 0; i < r["loads"].size(); ++i) {
+    const std::string p = "loads." + std::to_string(i);
+    LoadSpec l;
+    l.region = r["loads"][i]["region"];
+    if (l.region.empty()) c.fail("key '" + p + ".region' must name the loaded cells (a mesh region or a predicate)");
+    const auto& f = r["loads"][i]["force"];
+    l.force = Vec3(f[0].get<double>(), f[1].get<double>(), f[2].get<double>());
+    if (!std::isfinite(l.force.norm())) c.fail("key '" + p + ".force' must be finite");
+    k.loads.push_back(l);
   }
 
   MeshSpec& m = k.mesh;

@@ -184,6 +184,7 @@ RunResult run_case(const RunOptions& opt) {
     log << "icesim: resuming at t = " << fmt(s.time) << " s (step " << s.step << ") from '" << opt.resume << "'\n";
   } else {
     s = initial_state(m);
+    s.external_force = external_forces(c, mesh, m);
     writer = std::make_unique<RunWriter>(partial, m, c.resolved_json, wopt);
     writer->write_frame(m, s);
     writer->write_sample(m, s);

@@ -227,6 +227,19 @@ Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
   return m;
 }
 
+std::vector<Vec3> external_forces(const Case& c, const SheetMesh& mesh, const Model& m) {
+  std::vector<Vec3> f;
+  if (c.loads.empty()) return f;
+  f.assign(static_cast<size_t>(m.body_count()), Vec3::Zero());
+  for (size_t k = 0; k < c.loads.size(); ++k) {
+    const std::string key = "loads." + std::to_string(k) + ".region";
+    const auto cells = region_cells(mesh, c.loads[k].region, key.c_str());
+    if (cells.empty()) throw Error("key '" + key + "' = '" + c.loads[k].region + "' selects no cells");
+    for (int i : cells) f[static_cast<size_t>(i)] += c.loads[k].force / static_cast<double>(cells.size());
+  }
+  return f;
+}
+
 TimeStepChoice choose_time_step(const Case& c, Model& m, bool force) {
   TimeStepChoice t;
   t.limit = stable_time_step(m);

@@ -162,3 +162,13 @@ TEST_CASE("case: the shipped cases parse", "[io][case]") {
   CHECK(c.ice_cover.enabled);
   CHECK(c.ice_cover.gap == c.ice_thickness);
 }
+
+TEST_CASE("case: external loads", "[io][case]") {
+  const Case c = parse_case(R"({"loads": [{"region": "x<0.1", "force": [0, 0, -5.5]}]})");
+  REQUIRE(c.loads.size() == 1);
+  CHECK(c.loads[0].region == "x<0.1");
+  CHECK(c.loads[0].force == Vec3(0, 0, -5.5));
+  CHECK_THAT(error_of(R"({"loads": [{"region": "x<0.1", "forse": [0, 0, 1]}]})"), Catch::Contains("did you mean 'loads.0.force'?"));
+  CHECK_THAT(error_of(R"({"loads": [{"force": [0, 0, 1]}]})"), Catch::Contains("'loads.0.region'"));
+  CHECK_THAT(error_of(R"({"loads": [{"region": "all", "force": [0, 1]}]})"), Catch::Contains("list of 3 numbers"));
+}

@@ -188,3 +188,22 @@ TEST_CASE("scene: time step from the stable limit; a dt above it is refused", "[
   CHECK_THROWS_WITH(choose_time_step(c, m), Catch::Contains("above the stable limit") && Catch::Contains("--force"));
   CHECK(choose_time_step(c, m, true).dt == c.dt);
 }
+
+TEST_CASE("scene: external loads split equally over their cells", "[io][scene]") {
+  const Case c = small_case(R"("loads": [{"region": "x<0.5", "force": [0, 0, -6]}, {"region": "all", "force": [1, 0, 0]}])");
+  const SheetMesh mesh = small_mesh();
+  const Model m = build_model(c, mesh);
+  const auto f = external_forces(c, mesh, m);
+  REQUIRE(f.size() == static_cast<size_t>(m.body_count()));
+  const auto edge = select_cells(mesh, "x<0.5");
+  REQUIRE(!edge.empty());
+  Vec3 total = Vec3::Zero();
+  for (int i = 0; i < m.body_count(); ++i) {
+    const bool in = std::binary_search(edge.begin(), edge.end(), i);
+    CHECK(f[i].z() == Approx(in ? -6.0 / edge.size() : 0.0).margin(1e-15));
+    CHECK(f[i].x() == Approx(1.0 / m.body_count()).epsilon(1e-14));
+    total += f[i];
+  }
+  CHECK((total - Vec3(1, 0, -6)).norm() < 1e-12);
+  CHECK(external_forces(small_case(), mesh, m).empty());
+}
