@@ -170,7 +170,9 @@ void clip_planes(const Camera& c, const Box& box, double* near_plane, double* fa
   }
   double far = std::max(hi * 1.02, 1e-3);
   *far_plane = far;
-  *near_plane = std::max(lo * 0.95, far * 1e-4);
+  // A floor of far/500 keeps depth resolution for the water plane 3 mm
+  // below the ice tops when the eye is inside the box (edge camera).
+  *near_plane = std::max(lo * 0.95, far * 2e-3);
 }
 
 Eigen::Matrix4d view_matrix(const Camera& c) {
