@@ -63,7 +63,9 @@ void step(const Model& m, State& s, Workspace& w) {
 #endif
   if (m.beam_count() > 0) {
     run_stage(w, stage_beams, [&] { beam_forces(m, s, w); });
-    if (m.switches.fracture) run_stage(w, stage_cohesive, [&] { cohesive_links(m, s, w); });
+    // Only once some beam has failed (an intact sheet pays nothing).
+    if (m.switches.fracture && (s.broken_beams > 0 || w.failures_this_step > 0))
+      run_stage(w, stage_cohesive, [&] { cohesive_links(m, s, w); });
   }
 #if ICE_HAVE_CONTACT
   if (m.switches.contact) run_stage(w, stage_contact, [&] { contact_forces(m, s, w); });

@@ -1,0 +1,101 @@
+// Physics stages on tiny models: rigid rotations leave beams unloaded
+// (co-rotational frame, also vertical beams), free rotation keeps the unit
+// quaternion, the stable time step estimate separates stable from unstable,
+// failure criterion, switches.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "ice/step.hpp"
+
+using namespace ice;
+
+namespace {
+
+Model pair_model(const Vec3& offset_b, BodyKind kind_a = BodyKind::dynamic) {
+  Model m;
+  m.switches.gravity = m.switches.water = m.water.enabled = m.switches.contact = m.switches.fracture = false;
+  const double h = 0.045;
+  add_body(m, ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(h, h, h)), 930, kind_a, BodyRole::ice);
+  add_body(m, ConvexPolyhedron::box(offset_b, offset_b + Vec3(h, h, h)), 930, BodyKind::dynamic, BodyRole::ice);
+  add_beam(m, 0, 1, rectangular_section(h, h, 0));
+  finalize(m);
+  m.dt = recommended_time_step(m);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("A rigid rotation of a bonded pair, also standing vertical, loads no beam", "[physics][beam]") {
+  for (const Vec3 offset : {Vec3(0.045, 0, 0), Vec3(0, 0, 0.045)}) {
+    Model m = pair_model(offset);
+    State s = initial_state(m);
+    Workspace w;
+    // Rotate the whole pair by 90 degrees about y around body 0's centroid.
+    const Quat q(Eigen::AngleAxisd(0.5 * pi, Vec3::UnitY()));
+    s.position[1] = s.position[0] + q * (s.position[1] - s.position[0]);
+    s.orientation[0] = s.orientation[1] = q;
+    step(m, s, w);
+    for (const Vec3& f : w.beam_slot[0]) CHECK(f.norm() < 1e-6);
+    CHECK(w.beam_energy[0] < 1e-15);
+  }
+}
+
+TEST_CASE("Free spin: unit quaternion and kinetic energy kept", "[physics][integrate]") {
+  Model m;
+  m.switches.gravity = m.switches.water = m.water.enabled = m.switches.contact = false;
+  add_body(m, ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(0.3, 0.2, 0.05)), 930, BodyKind::dynamic, BodyRole::ice);
+  finalize(m);
+  m.dt = 1e-4;
+  State s = initial_state(m);
+  s.angular_velocity[0] = Vec3(0.3, 2.0, 0.01);  // near the unstable intermediate axis
+  Workspace w;
+  step(m, s, w);
+  const double e0 = s.energy.kinetic;
+  for (int k = 0; k < 20000; ++k) step(m, s, w);
+  CHECK(std::abs(s.orientation[0].norm() - 1.0) < 1e-12);
+  CHECK(std::abs(s.energy.kinetic / e0 - 1.0) < 1e-3);
+}
+
+TEST_CASE("Stable time step: 0.9 x limit stays bounded, 1.2 x limit diverges", "[physics][timestep]") {
+  // A single beam between two free bodies: the element estimate is exact.
+  auto peak = [](double factor) -> double {
+    Model m = pair_model(Vec3(0.045, 0, 0));
+    m.dt = factor * stable_time_step(m);
+    State s = initial_state(m);
+    s.velocity[1] = Vec3(1e-3, 2e-3, -1e-3);
+    s.angular_velocity[1] = Vec3(0.1, -0.2, 0.3);
+    Workspace w;
+    double vmax = 0.0;
+    try {
+      for (int k = 0; k < 3000; ++k) {
+        step(m, s, w);
+        vmax = std::max(vmax, s.velocity[1].norm());
+      }
+    } catch (const NumericalError&) {
+      return INFINITY;
+    }
+    return vmax;
+  };
+  CHECK(peak(0.9) < 0.01);
+  CHECK(peak(1.2) > 1.0);
+}
+
+TEST_CASE("Mixed-mode failure criterion", "[physics][failure]") {
+  BeamMaterial mat;
+  CHECK(mixed_mode_failure({40e3, 0.0}, mat) == Approx(1.0));
+  CHECK(mixed_mode_failure({0.0, 40e3}, mat) == Approx(1.0));
+  CHECK(mixed_mode_failure({20e3, 20e3}, mat) == Approx(0.75));
+  CHECK(mixed_mode_failure({-40e3, 40e3}, mat) < 1.0);  // compression raises the shear strength
+}
+
+TEST_CASE("Switched-off stages are not run", "[physics][switches]") {
+  Model m = pair_model(Vec3(0.045, 0, 0));
+  State s = initial_state(m);
+  Workspace w;
+  w.profile = true;
+  for (int k = 0; k < 10; ++k) step(m, s, w);
+  CHECK(w.stage_seconds[stage_water] == 0.0);
+  CHECK(w.stage_seconds[stage_cohesive] == 0.0);
+  CHECK(w.stage_seconds[stage_contact] == 0.0);
+  CHECK(w.stage_seconds[stage_beams] > 0.0);
+}
