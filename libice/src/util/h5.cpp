@@ -113,7 +113,9 @@ bool File::exists(const std::string& path) const {
 void File::create_group(const std::string& path) {
   if (path.empty() || exists(path)) return;
   create_group(parent_of(path));
-  Handle g(check_id(H5Gcreate2(id(), path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(gcpl.id(), false);  // no timestamps: same data, same file bytes
+  Handle g(check_id(H5Gcreate2(id(), path.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT),
                     "cannot create group '" + path + "' in '" + path_ + "'"));
 }
 
@@ -126,6 +128,7 @@ void File::write(const std::string& path, const std::vector<T>& data, std::vecto
   Handle space(dims.empty() ? H5Screate(H5S_SCALAR)
                             : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   Handle plist(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(plist.id(), false);
   if (!dims.empty() && data.size() >= 4096) {
     // Large arrays: chunked and compressed.
     std::vector<hsize_t> chunk = dims;
@@ -169,7 +172,9 @@ void File::write_string(const std::string& path, const std::string& text) {
   H5Tset_size(type.id(), H5T_VARIABLE);
   H5Tset_cset(type.id(), H5T_CSET_UTF8);
   Handle space(H5Screate(H5S_SCALAR));
-  Handle ds(check_id(H5Dcreate2(id(), path.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle plist(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(plist.id(), false);
+  Handle ds(check_id(H5Dcreate2(id(), path.c_str(), type.id(), space.id(), H5P_DEFAULT, plist.id(), H5P_DEFAULT),
                      "cannot create dataset '" + path + "' in '" + path_ + "'"));
   const char* p = text.c_str();
   check(H5Dwrite(ds.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "cannot write '" + path + "'");
@@ -223,6 +228,7 @@ Appender<T>::Appender(File& f, const std::string& path, std::vector<hsize_t> row
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
   Handle plist(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data());
+  H5Pset_obj_track_times(plist.id(), false);
   if (deflate > 0) H5Pset_deflate(plist.id(), static_cast<unsigned>(deflate));
   ds_ = Handle(check_id(H5Dcreate2(f.id(), path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, plist.id(), H5P_DEFAULT),
                         "cannot create dataset '" + path + "' in '" + f.path() + "'"));

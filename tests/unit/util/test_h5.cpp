@@ -2,7 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <chrono>
 #include <fstream>
+#include <iterator>
+#include <thread>
 #include <unistd.h>
 
 #include "ice/util/atomic_file.hpp"
@@ -94,4 +97,27 @@ TEST_CASE("AtomicPath leaves the target untouched unless committed") {
   CHECK(s == "new");
   fs::remove(target);
   CHECK_THROWS_AS(ice::AtomicPath("/nonexistent-folder/x.h5"), ice::Error);
+}
+
+static std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST_CASE("h5 files of the same data are byte-identical (no timestamps)") {
+  auto write = [](const std::string& path) {
+    auto f = ice::h5::File::create(path);
+    f.write<double>("/g/x", std::vector<double>(10000, 1.5), {5000, 2});
+    f.write_string("/g/s", "text");
+    ice::h5::Appender<float> a(f, "/frames/p", {3});
+    float row[3] = {1, 2, 3};
+    a.append(row);
+  };
+  const std::string a = temp_file("same_a.h5"), b = temp_file("same_b.h5");
+  write(a);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a timestamp would differ
+  write(b);
+  CHECK(file_bytes(a) == file_bytes(b));
+  fs::remove(a);
+  fs::remove(b);
 }
