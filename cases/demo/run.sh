@@ -28,7 +28,10 @@ echo "demo: running icesim to t = $UNTIL s"
 "$BIN/icesim" "$CASE" --mesh "$OUT/mesh.h5" -o "$OUT/run.h5" --until "$UNTIL" --threads "$THREADS" \
   --set output.frame_interval=0.1
 
-# 3. F-L record (icefl) -- added by the icefl engineer.
+# 3. F-L record (icefl): CSV, statistics (printed and fl.stats.json), events, plot.
+[ -x "$BIN/icefl" ] || { echo "demo: $BIN/icefl is missing; build first (make build)" >&2; exit 1; }
+echo "demo: F-L record"
+"$BIN/icefl" "$OUT/run.h5" -o "$OUT/fl.csv" --stats --events --plot "$OUT/fl.png"
 
 # 4. Pictures (icerender) -- added by the icerender engineer.
 
@@ -36,4 +39,5 @@ echo "demo: output in $OUT/"
 echo "  mesh.h5 / mesh.xdmf   the sheet mesh"
 echo "  run.h5                frames, loads, energies (docs/file-formats.md; h5py, icefl, icerender)"
 echo "  run.xdmf              open in ParaView: bodies, beams (damage), centroids over time"
+echo "  fl.csv / fl.png       F-L record and plot; fl.stats.json, fl.events.csv/.json (icefl)"
 echo "  run.ckpt.h5           checkpoint: continue with  $BIN/icesim --resume $OUT/run.ckpt.h5 --until 20"
