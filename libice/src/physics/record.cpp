@@ -6,7 +6,11 @@
 // the powers of all forces with the mean of the velocities before and after
 // the update. This makes the ledger consistent with the integrator to
 // O(dt^2) (no drift). Sums run serially in body and
-// beam order (fixed for any thread count).
+// beam order, the beams in fixed chunks (fixed for any thread count).
+#include <algorithm>
+#include <array>
+#include <vector>
+
 #include "physics/stages.hpp"
 
 namespace ice {
@@ -40,20 +44,32 @@ void record_energy(const Model& m, State& s, Workspace& w) {
   e.driven_work += driven;
   e.external_work += external;
 
-  double beam_elastic = 0.0, cohesive_elastic = 0.0, damping = 0.0, fracture = 0.0;
+  // Beam sums in fixed chunks (partial sums in parallel, then the chunks in
+  // order): the same bits for any thread count.
   const int nb = m.beam_count();
-  for (int k = 0; k < nb; ++k) {
-    if (s.bond[k] == BondState::broken && w.beam_fracture[k] == 0.0) continue;
-    const int a = m.beams[k].a, b = m.beams[k].b;
-    const auto& d = w.beam_damping_slot[k];
-    damping -= dt * (d[0].dot(w.velocity_mid[b] - w.velocity_mid[a]) + d[1].dot(w.angular_velocity_mid[a]) +
-                     d[2].dot(w.angular_velocity_mid[b]));
-    if (s.bond[k] == BondState::intact)
-      beam_elastic += w.beam_energy[k];
-    else
-      cohesive_elastic += w.beam_energy[k];
-    fracture += w.beam_fracture[k];
+  constexpr int chunk = 4096;
+  const int chunks = (nb + chunk - 1) / chunk;
+  std::vector<std::array<double, 4>> part(chunks);
+#pragma omp parallel for schedule(static) if (chunks > 1)
+  for (int c = 0; c < chunks; ++c) {
+    double el = 0.0, coh = 0.0, damp = 0.0, frac = 0.0;
+    const int end = std::min(nb, (c + 1) * chunk);
+    for (int k = c * chunk; k < end; ++k) {
+      if (s.bond[k] == BondState::broken && w.beam_fracture[k] == 0.0) continue;
+      const int a = m.beams[k].a, b = m.beams[k].b;
+      const auto& d = w.beam_damping_slot[k];
+      damp -= dt * (d[0].dot(w.velocity_mid[b] - w.velocity_mid[a]) + d[1].dot(w.angular_velocity_mid[a]) +
+                    d[2].dot(w.angular_velocity_mid[b]));
+      if (s.bond[k] == BondState::intact)
+        el += w.beam_energy[k];
+      else
+        coh += w.beam_energy[k];
+      frac += w.beam_fracture[k];
+    }
+    part[c] = {el, coh, damp, frac};
   }
+  double beam_elastic = 0.0, cohesive_elastic = 0.0, damping = 0.0, fracture = 0.0;
+  for (const auto& p : part) beam_elastic += p[0], cohesive_elastic += p[1], damping += p[2], fracture += p[3];
   e.beam_elastic = beam_elastic;
   e.cohesive_elastic = cohesive_elastic;
   e.beam_damping += damping;
