@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
   std::vector<double> eye, target, up, range;
   std::optional<double> fov, from, to, time;
   double every = 0.0, before = 2.0, after = 2.0, fps = 10.0;
-  std::optional<int> width, height, frame_index;
+  std::optional<int> width, height, frame_index, samples;
   bool last = false, inset = false, no_labels = false, no_edges = false, no_bar = false, force = false, quiet = false;
 
   app.add_option("run", run_path, "icesim run file (run.h5)")->required();
@@ -57,6 +57,7 @@ int run(int argc, char** argv) {
       ->delimiter(',')->expected(2);
   app.add_option("--width", width, "image width [px] (default 1280)");
   app.add_option("--height", height, "image height [px] (default 720)");
+  app.add_option("--samples", samples, "multisampling 1 or 4; 0 = auto (default: 4 up to 10 000 bodies, else 1)");
   app.add_option("--from", from, "sequence start time [s] (default: first frame)");
   app.add_option("--to", to, "sequence end time [s] (default: last frame)");
   app.add_option("--every", every, "time between sequence frames [s] (default: every stored frame)");
@@ -103,6 +104,7 @@ int run(int argc, char** argv) {
   if (!range.empty()) spec.range = Range{range[0], range[1]};
   if (width) spec.width = *width;
   if (height) spec.height = *height;
+  if (samples) spec.samples = *samples;
   if (inset) spec.inset = true;
   if (no_labels) spec.labels = false;
   if (no_edges) spec.edges = false;

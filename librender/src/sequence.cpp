@@ -180,6 +180,7 @@ std::string frame_name(const std::string& prefix, int k) {
 }  // namespace
 
 std::string resolved_spec_json(const RenderSpec& spec, const ResolvedSequence& r, const std::vector<SequenceFrame>& frames) {
+  // samples: the resolved value is written by render_sequence (needs the scene).
   json j;
   j["tool"] = "icerender";
   j["width"] = spec.width;
@@ -251,7 +252,9 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
   std::string spec_path = single ? fs::path(opt.single_path).replace_extension(".json").string()
                                  : (dir / "render.json").string();
   rep.spec_path = spec_path;
-  const std::string text = resolved_spec_json(spec, r, frames);
+  RenderSpec used = spec;
+  used.samples = resolved_samples(spec, scene.body_count());
+  const std::string text = resolved_spec_json(used, r, frames);
   bool same = fs::exists(spec_path) && read_text(spec_path) == text;
   bool any_frame = std::any_of(files.begin(), files.end(), [](const std::string& f) { return fs::exists(f); });
   if (!same && any_frame && !opt.force)
@@ -281,7 +284,7 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
     if (!redo && fs::exists(files[k])) {
       ++rep.skipped;
     } else {
-      if (!renderer) renderer = std::make_unique<Renderer>(scene, spec.width, spec.height, spec.samples);
+      if (!renderer) renderer = std::make_unique<Renderer>(scene, spec.width, spec.height, used.samples);
       RunFrame f = source.frame(frames[k].frame);
       write_png(files[k], render_frame(*renderer, scene, f, spec, r, curve, frames[k].event));
       ++rep.rendered;

@@ -92,10 +92,15 @@ RenderSpec read_spec(const std::string& path) {
   return parse_spec(ss.str(), path);
 }
 
+int resolved_samples(const RenderSpec& spec, int body_count) {
+  if (spec.samples > 0) return spec.samples;
+  return body_count <= 10000 ? 4 : 1;
+}
+
 void validate(const RenderSpec& s) {
   if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192)
     throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " out of range (16..8192 px)");
-  if (s.samples != 1 && s.samples != 4) throw Error("samples must be 1 or 4");
+  if (s.samples != 0 && s.samples != 1 && s.samples != 4) throw Error("samples must be 1, 4 or 0 (auto)");
   if (s.range && !(s.range->hi > s.range->lo))
     throw Error("colour range [" + std::to_string(s.range->lo) + ", " + std::to_string(s.range->hi) +
                 "] is empty (need lo < hi)");

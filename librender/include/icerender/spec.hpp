@@ -11,7 +11,8 @@
 //   "range"             [lo, hi] in the field's units, or "series" (default:
 //                       the range over all frames of the sequence)
 //   "edges", "labels", "colour_bar", "inset"   booleans (inset: the F-L record)
-//   "samples"           multisampling, 1 or 4
+//   "samples"           multisampling: 1, 4, or 0 = auto (4 up to 10 000 bodies, else 1:
+//                       4x costs about 2.5x the time on llvmpipe; edges are anti-aliased anyway)
 #pragma once
 #include <optional>
 #include <string>
@@ -29,8 +30,12 @@ struct RenderSpec {
   DamageReduce damage = DamageReduce::max;
   std::optional<Range> range;  // manual; empty = series-wide
   bool edges = true, labels = true, colour_bar = true, inset = false;
-  int samples = 4;
+  int samples = 0;  // 0: auto (resolved_samples)
 };
+
+// The multisampling used for a scene: spec.samples, or for auto 4 up to
+// 10 000 bodies and 1 above.
+int resolved_samples(const RenderSpec& spec, int body_count);
 
 // Parses spec JSON text; `where` names the source in error messages.
 // Unknown keys and wrong types are ice::Error.

@@ -31,7 +31,7 @@ Image render_tiny() {
   spec.colour = ColourField::damage;
   spec.inset = true;
   ResolvedSequence r = resolve_sequence(t.scene, src, spec, {{0, t.frame.time, -1}});
-  Renderer renderer(t.scene, spec.width, spec.height, spec.samples);
+  Renderer renderer(t.scene, spec.width, spec.height, resolved_samples(spec, t.scene.body_count()));
   return render_frame(renderer, t.scene, t.frame, spec, r, src.curve);
 }
 }  // namespace
