@@ -30,13 +30,15 @@ void contact_forces(const Model& m, State& s, Workspace& w);
 void gather_contacts(const Model& m, const State& s, Workspace& w);
 // Largest stable time step of the contact springs [s] (no safety factor).
 double contact_time_step_limit(const Model& m);
-// Adds this step's viscous and friction dissipation to s.energy
-// (contact_damping, friction), from the per-pair forces and the mean of the
+// Adds this step's contact dissipation to s.energy (contact_damping,
+// contact_plastic, friction) from the per-pair forces and the mean of the
 // velocities before and after integration (w.velocity_mid,
-// w.angular_velocity_mid): the power the integrator really gave the bodies.
-// Call after stage_integrate, before the ledger residual. (contact_forces
-// itself sets contact_elastic and adds contact_plastic, both from geometry.)
-void record_contact_energy(const Model& m, State& s, const Workspace& w);
+// w.angular_velocity_mid): the work the integrator really did, less what
+// the pair's springs stored. Call after integration, before the ledger
+// residual. If it is not called, the next broad_phase / contact_forces
+// books the same amounts from the velocities it finds (one step late).
+// contact_forces itself sets the stored term contact_elastic.
+void record_contact_energy(const Model& m, State& s, Workspace& w);
 
 // ContactParams with every 0 ("derive") replaced by its documented rule:
 //   k_n = E / h_c, h_c = ice thickness;  k_t = k_n h_c^2 * 2(1-nu)/(2-nu);
@@ -61,10 +63,16 @@ ContactCoefficients contact_coefficients(const Model& m);
 double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b);
 
 // One pair's force law, separated from the bookkeeping so it can be tested
-// on its own. Inputs: the overlap of A and B (n = S_A/|S_A| points from A
-// into B), the relative velocity of B's material with respect to A's at the
-// overlap centroid, the pair's reduced mass, the friction coefficient, the
-// time step and the pair's history (updated in place).
+// on its own. Inputs: the elastic overlap of A and B (the overlap with the
+// crushed body's cut applied; n = S_A/|S_A| points from A into B), the
+// relative velocity of B's material with respect to A's at the overlap
+// centroid, the pair's reduced mass, the friction coefficient, the time step
+// and the pair's history (updated in place). When k_n V exceeds sigma_p A
+// the force is capped and excess_volume says how much to crush: the narrow
+// phase then moves the crushed body's cut plane (ContactPair::cut_*) so that
+// k_n V = sigma_p A at the next step. Crushing is thus a body-fixed
+// blunting of the crushed body, irreversible, and the elastic part stays a
+// volume contact between two convex bodies (docs/theory.md, "Contact").
 struct PairForce {
   Vec3 force_b = Vec3::Zero();  // on B at the overlap centroid; A gets -force_b
   double normal = 0.0;          // f_n >= 0 [N]
@@ -78,6 +86,11 @@ struct PairForce {
   double damping = 0.0, plastic = 0.0, friction = 0.0, stored = 0.0;
   Vec3 tangential = Vec3::Zero();     // tangential part of force_b [N]
   double spring_energy_change = 0.0;  // of the tangential spring this step [J]
+  double elastic_energy_change = 0.0; // of the normal elastic energy this step [J]
+  bool yielded = false;               // k_n V exceeded sigma_p A: crushing this step
+  double excess_volume = 0.0;         // V - sigma_p A / k_n when yielded: to be cut off [m^3]
+  bool plastic_step = false;          // yielded now or the cut moved at the previous step:
+                                      // the ledger books f_el work minus dE_el as crushing
   bool in_contact = false;      // keep the pair's history (V > 0)
 };
 PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
@@ -98,6 +111,7 @@ struct ContactSlot {
   Vec3 torque_b = Vec3::Zero();
   Vec3 point = Vec3::Zero();     // overlap centroid [m]
   Vec3 arm_a = Vec3::Zero(), arm_b = Vec3::Zero();  // point - centroid of a, b [m]
+  Vec3 relative_velocity = Vec3::Zero();            // of b's material w.r.t. a's at the point, used by the force [m/s]
   PairForce result;
   ContactPair history;
   std::uint8_t active = 0;       // touching this step (force may still be 0)
@@ -120,10 +134,17 @@ struct ContactWorkspace {
   std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
   std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
   std::vector<std::uint8_t> in_candidate;    // per body
+  bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
   // Counters (diagnostics and benchmarks).
   std::int64_t rebuilds = 0;
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
 };
+
+// Books the pending dissipation of the last contact_forces call with the
+// relative velocities v_rel_mid = (v_rel used by the force + v_rel from the
+// given velocities) / 2 (internal; see record_contact_energy).
+void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const std::vector<Vec3>& velocity,
+                         const std::vector<Vec3>& angular_velocity, bool velocities_are_mid);
 
 // Force a broad-phase rebuild at the next broad_phase (after a restart
 // or an external change of positions).

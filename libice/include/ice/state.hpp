@@ -29,6 +29,7 @@ struct ContactPair {
   std::int8_t cut_body = -1;
   Vec3 cut_normal = Vec3::Zero();
   double cut_offset = 0.0;
+  bool cut_moved = false;                 // the cut moved at the previous step
   bool touching = false;
 };
 

@@ -110,7 +110,11 @@ void rebuild(const Model& m, const State& s, ContactWorkspace& cw) {
     k = e;
   }
 
-  auto wanted = [&](int a, int b) { return m.inv_mass[a] + m.inv_mass[b] > 0.0 && overlap(box[a], box[b]); };
+  // Pairs of two fixed bodies never contact; driven bodies do (their
+  // reaction is the driven boundary's work).
+  auto wanted = [&](int a, int b) {
+    return (m.kind[a] != BodyKind::fixed || m.kind[b] != BodyKind::fixed) && overlap(box[a], box[b]);
+  };
 
   const int threads = omp_get_max_threads();
   std::vector<std::vector<ContactCandidate>> found(threads);
@@ -211,6 +215,7 @@ void rebuild(const Model& m, const State& s, ContactWorkspace& cw) {
 void broad_phase(const Model& m, State& s, Workspace& w) {
   if (!m.switches.contact) return;
   ContactWorkspace& cw = w.contact;
+  if (cw.energy_pending) book_contact_energy(m, s, cw, s.velocity, s.angular_velocity, false);
   const int n = m.body_count();
   bool need = !cw.built || cw.body_count != n;
   if (!need) {

@@ -18,10 +18,18 @@ namespace ice {
 PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
                      double reduced_mass, double friction, double dt, ContactPair& h) {
   PairForce r;
+  const double kt = c.tangential_stiffness;
   if (!(o.volume > 0.0) || !(o.area > 0.0)) {
-    const std::int32_t a = h.a, b = h.b;
-    h = ContactPair{};
-    h.a = a, h.b = b;
+    // No elastic overlap: no force; the spring's and the overlap's stored
+    // energy are released (booked by the ledger as friction / residual).
+    const double len = h.tangential_spring.norm();
+    r.spring_energy_change = kt > 0.0 ? -len * len / (2.0 * kt) : 0.0;
+    r.elastic_energy_change = -h.elastic_energy;
+    r.plastic_step = h.cut_moved || h.cut_body >= 0;
+    h.cut_moved = false;
+    h.tangential_spring.setZero();
+    h.previous_volume = h.previous_area = h.elastic_energy = 0.0;
+    h.touching = false;
     return r;
   }
   r.in_contact = true;
@@ -30,44 +38,41 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
   const double V = o.volume, A = o.area;
   const double kn = c.normal_stiffness, sp = c.plastic_limit;
 
-  // Plastic (crushed) overlap: grows so that the elastic force never
-  // exceeds sigma_p A, never shrinks while the pair touches.
-  const double vp_old = h.plastic_volume;
-  const double ve_old = std::max(0.0, h.previous_volume - vp_old);
-  double vp = vp_old;
-  if (kn * (V - vp) > sp * A) {
-    vp = V - sp * A / kn;
-    r.plastic = sp * (vp - vp_old);  // force sigma_p A through the plastic depth dV_p / A
+  // Elastic part k_n V, capped at sigma_p A: the excess volume is crushed
+  // (the caller cuts it off the crushed body, so the next step starts from
+  // k_n V = sigma_p A).
+  // (Crushing starts beyond a relative 1e-9 so a pair resting exactly at
+  // the cap after a cut does not crush again from rounding.)
+  double ve = V;
+  if (kn * V > sp * A) {
+    ve = sp * A / kn;
+    if (kn * V > sp * A * (1.0 + 1e-9)) {
+      r.excess_volume = V - ve;
+      r.yielded = true;
+    }
   }
-  const double ve = std::max(0.0, V - vp);
   const double f_el = kn * ve;
   const double vn = relative_velocity.dot(n);  // > 0: separating
-  double f_n = 0.0;
-  if (ve > 0.0) {
-    // Viscous part c_n dV/dt with dV/dt = -A vn. Derived c_n gives the
-    // damping ratio zeta of the linearised contact spring k_n A with the
-    // pair's reduced mass: c_n A = 2 zeta sqrt(k_n A m).
-    const double f_v = c.normal_damping > 0.0 ? -c.normal_damping * A * vn
-                                              : -2.0 * c.damping_ratio * std::sqrt(kn * A * reduced_mass) * vn;
-    f_n = std::clamp(f_el + f_v, 0.0, sp * A);
-  }
+  // Viscous part c_n dV/dt with dV/dt = -A vn. Derived c_n gives the
+  // damping ratio zeta of the linearised contact spring k_n A with the
+  // pair's reduced mass: c_n A = 2 zeta sqrt(k_n A m).
+  const double f_v = c.normal_damping > 0.0 ? -c.normal_damping * A * vn
+                                            : -2.0 * c.damping_ratio * std::sqrt(kn * A * reduced_mass) * vn;
+  const double f_n = std::clamp(f_el + f_v, 0.0, sp * A);
   r.normal = f_n;
   r.elastic = f_el;
   r.damping = (f_n - f_el) * (-vn) * dt;
+  r.plastic = sp * r.excess_volume;
 
-  // Stored normal elastic energy, integrated along the elastic overlap:
-  // dE = k_n V_e dV_e / A (exact for any contact whose area follows the
-  // depth; k_n V_e^2 / (2A) for a flat one, used at first touch).
-  double e = h.elastic_energy;
-  if (h.previous_area > 0.0)
-    e += kn * 0.5 * (ve_old + ve) * (ve - ve_old) / (0.5 * (h.previous_area + A));
-  else
-    e = kn * ve * ve / (2.0 * A);
-  e = std::max(0.0, e);
+  // Stored normal elastic energy k_n V_e^2 / (2A): exact for a flat elastic
+  // layer (face contacts and every crushed contact, whose elastic part is a
+  // layer under the blunted face); 3/4 of the true value for an elastic
+  // edge contact (V ~ d^2), returning to 0 when the pair separates.
+  const double e_old = h.elastic_energy;
+  const double e = kn * ve * ve / (2.0 * A);
 
   // Tangential spring: rotate into the current contact plane keeping its
   // length, add -k_t v_t dt, cap at mu f_n (dynamic Coulomb).
-  const double kt = c.tangential_stiffness;
   Vec3 ft = h.tangential_spring;
   const double len = ft.norm();
   ft -= ft.dot(n) * n;
@@ -84,13 +89,16 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
   // store was dissipated by slip (>= 0 by construction).
   r.friction = -trial.dot(vt) * dt - (u_new - u_old);
 
+  r.elastic_energy_change = e - e_old;
+  r.plastic_step = r.yielded || h.cut_moved || h.cut_body >= 0;
+  h.cut_moved = r.yielded;
   r.tangential = trial;
   r.spring_energy_change = u_new - u_old;
   r.force_b = f_n * n + trial;
   r.stored = e + u_new;
   h.tangential_spring = trial;
-  h.plastic_volume = vp;
-  h.previous_volume = V;
+  h.plastic_volume += r.excess_volume;
+  h.previous_volume = ve;
   h.previous_area = A;
   h.elastic_energy = e;
   h.touching = f_n > 0.0;
@@ -130,6 +138,80 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
   return false;
 }
 
+// Moves (or creates) the crushed body's cut plane so that the elastic
+// overlap loses the excess volume: a layer excess / A thick. The crushed
+// body is the ice one against a structure or fixed body; between two
+// moving bodies, the one meeting the contact with an edge or corner rather
+// than a face (its face normals less aligned with the contact normal).
+void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Overlap& o,
+           const PairForce& r, ContactPair& h) {
+  // A layer excess / A thick, but never deeper than the overlap can be: the
+  // overlap of the two bodies' extents along n (this guards against
+  // near-degenerate first touches, where V / A means nothing).
+  const Vec3& nn = r.normal_dir;
+  double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
+  for (const Vec3& v : wa.vertices) amin = std::min(amin, nn.dot(v)), amax = std::max(amax, nn.dot(v));
+  for (const Vec3& v : wb.vertices) bmin = std::min(bmin, nn.dot(v)), bmax = std::max(bmax, nn.dot(v));
+  const double depth = std::max(0.0, std::min(amax, bmax) - std::max(amin, bmin));
+  double delta = std::min(r.excess_volume / o.area, depth);
+  const int a = h.a, b = h.b;
+  if (h.cut_body >= 0) {
+    // Keep crushing along the cut's own normal while it still faces the
+    // contact (within 15 degrees); a body that has turned since (a block
+    // tipping over onto a face) gets a fresh cut across the current
+    // normal, sized from the full overlap, and the old one is forgotten.
+    // Within that, the cut is turned square to the current normal about
+    // its point nearest the overlap centroid, so the crushed flat stays
+    // parallel to what it is pressed against, then moved by delta.
+    const int cb = h.cut_body == 0 ? a : b;
+    const Mat3 R = s.orientation[cb].toRotationMatrix();
+    const Vec3 now = R * h.cut_normal;
+    const Vec3 want = h.cut_body == 0 ? r.normal_dir : Vec3(-r.normal_dir);
+    if (now.dot(want) > std::cos(15.0 * pi / 180.0)) {
+      const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
+      const Vec3 p0 = x - (now.dot(x) - h.cut_offset) * now;
+      h.cut_normal = R.transpose() * want;
+      h.cut_offset = want.dot(p0) - delta;
+      return;
+    }
+    const Overlap full = intersect(wa, wb);
+    if (full.empty() || !(full.area > 0.0)) return;
+    const double target = o.volume - r.excess_volume;  // sigma_p A / k_n of the elastic overlap
+    delta = std::min(std::max(0.0, full.volume - target * full.area / o.area) / full.area, depth);
+    h.cut_body = -1;
+  }
+  auto crushable = [&](int i) { return m.kind[i] != BodyKind::fixed && m.role[i] != BodyRole::structure; };
+  int cut_body;
+  if (crushable(a) != crushable(b)) {
+    cut_body = crushable(a) ? 0 : 1;
+  } else if (!crushable(a)) {
+    return;  // neither can crush: the force stays capped, nothing is cut
+  } else {
+    double align_a = -1.0, align_b = -1.0;
+    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(r.normal_dir));
+    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(r.normal_dir));
+    cut_body = align_a < align_b - 1e-9 ? 0 : 1;
+  }
+  const Vec3& n = r.normal_dir;
+  Plane world;
+  if (cut_body == 1) {  // keep n.x >= t, t = b's deepest point + delta
+    double tip = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : wb.vertices) tip = std::min(tip, n.dot(v));
+    world.normal = -n;
+    world.offset = -(tip + delta);
+  } else {  // keep n.x <= t, t = a's deepest point - delta
+    double tip = -std::numeric_limits<double>::infinity();
+    for (const Vec3& v : wa.vertices) tip = std::max(tip, n.dot(v));
+    world.normal = n;
+    world.offset = tip - delta;
+  }
+  const int cb = cut_body == 0 ? a : b;
+  const Mat3 R = s.orientation[cb].toRotationMatrix();
+  h.cut_body = static_cast<std::int8_t>(cut_body);
+  h.cut_normal = R.transpose() * world.normal;
+  h.cut_offset = world.offset - world.normal.dot(s.position[cb]);
+}
+
 }  // namespace
 
 void contact_forces(const Model& m, State& s, Workspace& w) {
@@ -142,6 +224,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     return;
   }
   ContactWorkspace& cw = w.contact;
+  if (cw.energy_pending) book_contact_energy(m, s, cw, s.velocity, s.angular_velocity, false);
   if (!cw.built) broad_phase(m, s, w);
   const ContactCoefficients& c = cw.coeff;
   const int n = m.body_count();
@@ -201,29 +284,54 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
     cw.has_plane[k] = 0;
     ++clipped;
-    const Overlap o = intersect(wa, wb);
-    if (o.empty() || !(o.area > 0.0)) continue;
     ContactPair h;
     if (cw.history_of[k] >= 0) {
       h = s.contacts[cw.history_of[k]];
     } else {
       h.a = a, h.b = b;
     }
+    // The elastic overlap: with the crushed body's cut applied, if any.
+    Overlap o;
+    bool apart = false;  // crushed, overlapping, but not beyond the cut
+    if (h.cut_body >= 0) {
+      const int cb = h.cut_body == 0 ? a : b;
+      const Mat3 R = s.orientation[cb].toRotationMatrix();
+      Plane cut;
+      cut.normal = R * h.cut_normal;
+      cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
+      const ConvexPolyhedron blunted = clip(cb == a ? wa : wb, cut);
+      if (!blunted.empty()) o = cb == a ? intersect(blunted, wb) : intersect(wa, blunted);
+      if (o.empty() || !(o.area > 0.0)) {
+        const Overlap full = intersect(wa, wb);
+        if (full.empty() || !(full.area > 0.0)) continue;  // apart: the cut is forgotten
+        o = Overlap{};
+        apart = true;
+      }
+    } else {
+      o = intersect(wa, wb);
+      if (o.empty() || !(o.area > 0.0)) continue;
+    }
     const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
-    const Vec3 vrel = (s.velocity[b] + s.angular_velocity[b].cross(rb)) - (s.velocity[a] + s.angular_velocity[a].cross(ra));
-    const double inv = m.inv_mass[a] + m.inv_mass[b];
+    const Vec3 vrel = apart ? Vec3::Zero()
+                            : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
+                                   (s.velocity[a] + s.angular_velocity[a].cross(ra)));
+    // Reduced mass for the derived damping: fixed bodies count as infinitely
+    // heavy, driven ones with their own mass.
+    auto inverse_mass = [&](int i) { return m.kind[i] != BodyKind::fixed && m.mass[i] > 0.0 ? 1.0 / m.mass[i] : 0.0; };
+    const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
-    if (!slot.result.in_contact) continue;
+    if (slot.result.yielded) crush(m, s, wa, wb, o, slot.result, h);
     slot.active = 1;
     ++touching;
     slot.history = h;
-    slot.point = o.centroid;
-    slot.arm_a = ra;
-    slot.arm_b = rb;
+    slot.point = apart ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
+    slot.arm_a = slot.point - s.position[a];
+    slot.arm_b = slot.point - s.position[b];
+    slot.relative_velocity = vrel;
     slot.force_b = slot.result.force_b;
-    slot.torque_a = ra.cross(-slot.force_b);
-    slot.torque_b = rb.cross(slot.force_b);
+    slot.torque_a = slot.arm_a.cross(-slot.force_b);
+    slot.torque_b = slot.arm_b.cross(slot.force_b);
   }
   cw.sphere_rejects += sphere_rejects;
   cw.plane_rejects += plane_rejects;
@@ -232,14 +340,13 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
 
   // History, loads on structures and energy terms, in candidate order.
   s.contacts.clear();
-  double stored = 0.0, plastic = 0.0;
+  double stored = 0.0;
   const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
   for (std::int64_t k = 0; k < ncand; ++k) {
     const ContactSlot& slot = cw.slot[k];
     if (!slot.active) continue;
     s.contacts.push_back(slot.history);
     stored += slot.result.stored;
-    plastic += slot.result.plastic;
     if (have_structure_of) {
       const ContactCandidate& cd = cw.candidates[k];
       const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
@@ -254,30 +361,12 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
   }
   s.energy.contact_elastic = stored;
-  s.energy.contact_plastic += plastic;
+  cw.energy_pending = true;
 }
 
-void record_contact_energy(const Model& m, State& s, const Workspace& w) {
+void record_contact_energy(const Model& m, State& s, Workspace& w) {
   if (!m.switches.contact) return;
-  const ContactWorkspace& cw = w.contact;
-  const std::size_t nb = w.velocity_mid.size();
-  const double dt = m.dt;
-  double damping = 0.0, friction = 0.0;
-  for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
-    const ContactSlot& slot = cw.slot[k];
-    if (!slot.active) continue;
-    const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
-    if (a >= nb || b >= nb) continue;
-    const Vec3 vrel = (w.velocity_mid[b] + w.angular_velocity_mid[b].cross(slot.arm_b)) -
-                      (w.velocity_mid[a] + w.angular_velocity_mid[a].cross(slot.arm_a));
-    const PairForce& r = slot.result;
-    const double vn = vrel.dot(r.normal_dir);
-    damping += (r.normal - r.elastic) * (-vn) * dt;
-    // Work of the tangential force on the bodies minus what the spring stored.
-    friction += -r.tangential.dot(vrel - vn * r.normal_dir) * dt - r.spring_energy_change;
-  }
-  s.energy.contact_damping += damping;
-  s.energy.friction += friction;
+  book_contact_energy(m, s, w.contact, w.velocity_mid, w.angular_velocity_mid, true);
 }
 
 void gather_contacts(const Model& m, const State& s, Workspace& w) {

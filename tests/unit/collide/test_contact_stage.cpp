@@ -48,7 +48,7 @@ std::set<std::pair<int, int>> brute_force_touching(const Model& m, const State& 
   std::set<std::pair<int, int>> out;
   for (int a = 0; a < m.body_count(); ++a)
     for (int b = a + 1; b < m.body_count(); ++b) {
-      if (m.inv_mass[a] + m.inv_mass[b] == 0.0) continue;
+      if (m.kind[a] == BodyKind::fixed && m.kind[b] == BodyKind::fixed) continue;
       const Overlap o = intersect(world[a], world[b]);
       if (!o.empty() && o.area > 0.0) out.insert({a, b});
     }
@@ -212,4 +212,45 @@ TEST_CASE("time step limit follows the slab contact frequency") {
   CHECK(contact_time_step_limit(m) == Approx(2.0 / omega).epsilon(1e-12));
   m.contact.damping_ratio = 0.75;
   CHECK(contact_time_step_limit(m) == Approx(0.5 * 2.0 / omega).epsilon(1e-12));
+}
+
+TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apart while overlapping") {
+  // A 0.2 x 0.2 x 0.05 m block pressed face down into a fixed floor by
+  // prescribed positions.
+  Model m;
+  State s;
+  const int floor = put_body(m, s, ConvexPolyhedron::box(Vec3(-1, -1, -0.5), Vec3(1, 1, 0)), 0.0, BodyKind::fixed,
+                             BodyRole::structure, 0);
+  m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
+  const int block = put_body(m, s, ConvexPolyhedron::box(Vec3(-0.1, -0.1, 0), Vec3(0.1, 0.1, 0.05)), 930,
+                             BodyKind::dynamic, BodyRole::ice);
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  Workspace w;
+  size_workspace(m, w);
+  const ContactCoefficients c = contact_coefficients(m);
+  const double A = 0.04, dy = c.plastic_limit / c.normal_stiffness;
+  const double z0 = s.position[block].z();
+  auto push_to = [&](double depth) {
+    s.position[block].z() = z0 - depth;
+    broad_phase(m, s, w);
+    contact_forces(m, s, w);
+    return s.structure_force[0].z() * -1.0;  // force on the floor, downwards
+  };
+  CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
+  CHECK(push_to(3.0 * dy) == Approx(c.plastic_limit * A).epsilon(1e-9));  // yields: cut 2 dy off the block
+  REQUIRE(s.contacts.size() == 1);
+  CHECK(s.contacts[0].cut_body == 1);
+  CHECK(s.contacts[0].plastic_volume == Approx(2.0 * dy * A).epsilon(1e-9));
+  CHECK(push_to(3.0 * dy) == Approx(c.plastic_limit * A).epsilon(1e-9));  // same place: elastic at the cap
+  CHECK_FALSE(w.contact.slot[0].result.yielded);
+  CHECK(push_to(2.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-6));  // elastic unloading
+  CHECK(push_to(1.5 * dy) == 0.0);  // apart, still overlapping: history kept
+  REQUIRE(s.contacts.size() == 1);
+  CHECK(s.contacts[0].cut_body == 1);
+  CHECK(push_to(2.75 * dy) == Approx(0.75 * c.plastic_limit * A).epsilon(1e-6));  // reloads elastically
+  CHECK(push_to(-1e-3) == 0.0);  // separated: the cut is forgotten
+  CHECK(s.contacts.empty());
+  CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
 }

@@ -46,41 +46,29 @@ TEST_CASE("elastic normal force is k_n V along the area vector") {
   CHECK(f.stored == Approx(0.5 * c.normal_stiffness * A * d * d).epsilon(1e-12));
 }
 
-TEST_CASE("crushing caps the normal force at sigma_p A and is irreversible") {
+TEST_CASE("crushing caps the normal force at sigma_p A and reports the excess volume") {
   const auto c = coeff();
   ContactPair h;
   const double A = 0.01, dt = 1e-4;
   const double d_yield = c.plastic_limit / c.normal_stiffness;  // 25.7 um
-  // Load past yield in small steps, as a pair in a simulation would.
-  double plastic = 0.0, work = 0.0, prev_force = 0.0, prev_d = 0.0;
-  for (int i = 1; i <= 400; ++i) {
-    const double d = 4.0 * d_yield * i / 400.0;
-    const PairForce f = pair_force(c, flat(d, A), Vec3::Zero(), 1.0, 0.0, dt, h);
-    plastic += f.plastic;
-    work += 0.5 * (prev_force + f.normal) * (d - prev_d);
-    prev_force = f.normal, prev_d = d;
-    CHECK(f.normal <= c.plastic_limit * A * (1 + 1e-12));
-  }
-  CHECK(prev_force == Approx(c.plastic_limit * A).epsilon(1e-12));
-  CHECK(h.plastic_volume == Approx(3.0 * d_yield * A).epsilon(1e-9));
-  // Dissipated = sigma_p x plastic volume; the rest of the work is stored.
-  CHECK(plastic == Approx(c.plastic_limit * h.plastic_volume).epsilon(1e-9));
-  CHECK(work == Approx(plastic + h.elastic_energy).epsilon(2e-3));
-  CHECK(h.elastic_energy == Approx(0.5 * c.plastic_limit * A * d_yield).epsilon(1e-6));
-  // Unloading is elastic from the crushed state: f = k_n (V - V_p) ...
-  const double d_back = 3.5 * d_yield;
-  PairForce f = pair_force(c, flat(d_back, A), Vec3::Zero(), 1.0, 0.0, dt, h);
-  CHECK(f.normal == Approx(c.normal_stiffness * (d_back - 3.0 * d_yield) * A).epsilon(1e-9));
-  CHECK(f.plastic == 0.0);
-  // ... and separates when V <= V_p while the pair still overlaps.
-  f = pair_force(c, flat(2.0 * d_yield, A), Vec3::Zero(), 1.0, 0.0, dt, h);
-  CHECK(f.in_contact);
-  CHECK(f.normal == 0.0);
-  CHECK(h.plastic_volume == Approx(3.0 * d_yield * A).epsilon(1e-9));
-  // V_p is forgotten when the pair stops touching.
+  PairForce f = pair_force(c, flat(0.5 * d_yield, A), Vec3::Zero(), 1.0, 0.0, dt, h);
+  CHECK_FALSE(f.yielded);
+  CHECK(f.excess_volume == 0.0);
+  CHECK(f.normal == Approx(0.5 * c.plastic_limit * A).epsilon(1e-12));
+  f = pair_force(c, flat(3.0 * d_yield, A), Vec3::Zero(), 1.0, 0.0, dt, h);
+  CHECK(f.yielded);
+  CHECK(f.normal == Approx(c.plastic_limit * A).epsilon(1e-12));
+  CHECK(f.excess_volume == Approx(2.0 * d_yield * A).epsilon(1e-12));
+  CHECK(f.plastic == Approx(c.plastic_limit * f.excess_volume).epsilon(1e-12));
+  CHECK(h.plastic_volume == Approx(2.0 * d_yield * A).epsilon(1e-12));
+  // The stored elastic energy is that of the capped overlap: k_n V_e^2 / (2A).
+  CHECK(h.elastic_energy == Approx(0.5 * c.plastic_limit * A * d_yield).epsilon(1e-9));
+  // No elastic overlap: no force, the spring and overlap energies released.
   f = pair_force(c, Overlap{}, Vec3::Zero(), 1.0, 0.0, dt, h);
   CHECK_FALSE(f.in_contact);
-  CHECK(h.plastic_volume == 0.0);
+  CHECK(f.normal == 0.0);
+  CHECK(f.elastic_energy_change == Approx(-0.5 * c.plastic_limit * A * d_yield).epsilon(1e-9));
+  CHECK(h.elastic_energy == 0.0);
 }
 
 TEST_CASE("viscous part gives the pair's damping ratio and is never tensile") {
