@@ -2,6 +2,7 @@
 // Argument parsing only; the work is in librender (icerender/*.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <unistd.h>
@@ -142,6 +143,13 @@ int run(int argc, char** argv) {
 
   SequenceOptions opt;
   opt.force = force;
+  {
+    // A re-run of icesim into the same file must not keep the old frames.
+    namespace fs = std::filesystem;
+    auto mtime = fs::last_write_time(run_path).time_since_epoch().count();
+    opt.source_id = fs::absolute(run_path).string() + " size " + std::to_string(fs::file_size(run_path)) + " mtime " +
+                    std::to_string(mtime);
+  }
   if (single) opt.single_path = out;
   else opt.out_dir = out;
   const bool tty = isatty(STDERR_FILENO);

@@ -254,7 +254,12 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
   rep.spec_path = spec_path;
   RenderSpec used = spec;
   used.samples = resolved_samples(spec, scene.body_count());
-  const std::string text = resolved_spec_json(used, r, frames);
+  std::string text = resolved_spec_json(used, r, frames);
+  if (!opt.source_id.empty()) {
+    json j = json::parse(text);
+    j["resolved"]["source"] = opt.source_id;
+    text = j.dump(2) + "\n";
+  }
   bool same = fs::exists(spec_path) && read_text(spec_path) == text;
   bool any_frame = std::any_of(files.begin(), files.end(), [](const std::string& f) { return fs::exists(f); });
   if (!same && any_frame && !opt.force)

@@ -44,6 +44,9 @@ struct SequenceOptions {
   std::string prefix = "frame_";  // frame_00000.png, ...
   bool force = false;             // re-render frames that exist
   std::string single_path;        // if set: one image at this path (the sequence must have one frame)
+  // Identity of the frames' source (icerender: run path, size, mtime),
+  // written into render.json so frames of an older run are not kept.
+  std::string source_id;
 };
 
 struct SequenceReport {
