@@ -33,11 +33,18 @@ echo "demo: running icesim to t = $UNTIL s"
 echo "demo: F-L record"
 "$BIN/icefl" "$OUT/run.h5" -o "$OUT/fl.csv" --stats --events --plot "$OUT/fl.png"
 
-# 4. Pictures (icerender) -- added by the icerender engineer.
+# 4. Pictures (icerender): the last frame, and a short sequence with the F-L
+#    inset (+ MP4 when ffmpeg exists). --force: make demo rewrites run.h5.
+[ -x "$BIN/icerender" ] || { echo "demo: $BIN/icerender is missing; build first (make build)" >&2; exit 1; }
+echo "demo: rendering the last frame and a sequence (icerender)"
+"$BIN/icerender" "$OUT/run.h5" -o "$OUT/last.png" --camera iso --color damage --force -q
+VIDEO=(); command -v ffmpeg >/dev/null && VIDEO=(--video "$OUT/frames.mp4")
+"$BIN/icerender" "$OUT/run.h5" -o "$OUT/frames" --every 0.25 --camera edge --color damage --inset --force -q "${VIDEO[@]}"
 
 echo "demo: output in $OUT/"
 echo "  mesh.h5 / mesh.xdmf   the sheet mesh"
 echo "  run.h5                frames, loads, energies (docs/file-formats.md; h5py, icefl, icerender)"
 echo "  run.xdmf              open in ParaView: bodies, beams (damage), centroids over time"
 echo "  fl.csv / fl.png       F-L record and plot; fl.stats.json, fl.events.csv/.json (icefl)"
+echo "  last.png, frames/     icerender pictures (frames/render.json: the spec used), frames.mp4"
 echo "  run.ckpt.h5           checkpoint: continue with  $BIN/icesim --resume $OUT/run.ckpt.h5 --until 20"
