@@ -1,0 +1,126 @@
+// Contact benchmarks (docs/performance.md, "Contact"), one thread:
+//  - BM_ContactStep/N: broad phase check + narrow phase + forces per step on
+//    a packed pile of N ice blocks (0.2 x 0.2 x 0.045 m, small random tilts,
+//    neighbours overlapping by 20 um, on a fixed floor): items = touching
+//    contact pairs, so items/s = contact-pair-steps per second per core;
+//  - BM_BroadPhaseRebuild/N: one full rebuild, items = bodies;
+//  - BM_NarrowRejected: the same pile with 1 mm gaps (bounding spheres
+//    overlap, separating planes reject), items = candidate pairs;
+//  - BM_NarrowOverlapping: items = touching pairs of the overlapping pile
+//    (narrow phase + force law per pair, no broad phase).
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <random>
+
+#include "ice/contact.hpp"
+#include "ice/model.hpp"
+#include "ice/state.hpp"
+#include "ice/step.hpp"
+
+using namespace ice;
+
+namespace {
+
+struct Pile {
+  Model m;
+  State s;
+  Workspace w;
+};
+
+Pile make_pile(int n, double gap) {
+  Pile p;
+  Model& m = p.m;
+  m.switches.water = false;
+  const double L = 0.2, h = 0.045;
+  // Ten layers, square in plan: the pile grows in plan with N.
+  const int nz = 10, nx = std::max(1, static_cast<int>(std::lround(std::sqrt(n / 10.0)))), ny = nx;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int floor = add_body(m, ConvexPolyhedron::box(Vec3(-1, -1, -0.5), Vec3(nx * L + 1, ny * L + 1, 0)), 1.0,
+                             BodyKind::fixed, BodyRole::structure);
+  m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
+  m.structure_of[floor] = 0;
+  int count = 0;
+  for (int k = 0; k < nz && count < n; ++k)
+    for (int j = 0; j < ny && count < n; ++j)
+      for (int i = 0; i < nx && count < n; ++i, ++count) {
+        const Mat3 R = (Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitX()) * Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitY()) *
+                        Eigen::AngleAxisd(0.01 * u(rng), Vec3::UnitZ()))
+                           .toRotationMatrix();
+        const Vec3 c((i + 0.5) * (L + gap), (j + 0.5) * (L + gap), (k + 0.5) * (h + gap));
+        const ConvexPolyhedron b = ConvexPolyhedron::box(Vec3(-L / 2, -L / 2, -h / 2), Vec3(L / 2, L / 2, h / 2));
+        add_body(m, b.transformed(R, c), m.ice_density, BodyKind::dynamic, BodyRole::ice);
+      }
+  finalize(m);
+  m.dt = 0.5 * stable_time_step(m);
+  p.s = initial_state(m);
+  p.w.resize(m);
+  return p;
+}
+
+void BM_ContactStep(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(static_cast<int>(state.range(0)), -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  const std::int64_t pairs = static_cast<std::int64_t>(p.s.contacts.size());
+  for (auto _ : state) {
+    broad_phase(p.m, p.s, p.w);
+    contact_forces(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.structure_force.data());
+  }
+  state.counters["bodies"] = p.m.body_count();
+  state.counters["touching_pairs"] = static_cast<double>(pairs);
+  state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
+  state.SetItemsProcessed(state.iterations() * pairs);
+}
+BENCHMARK(BM_ContactStep)->Arg(1000)->Arg(4000)->Unit(benchmark::kMicrosecond);
+
+void BM_BroadPhaseRebuild(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(static_cast<int>(state.range(0)), -20e-6);
+  for (auto _ : state) {
+    invalidate_broadphase(p.w.contact);
+    broad_phase(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.w.contact.candidates.data());
+  }
+  state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
+  state.SetItemsProcessed(state.iterations() * p.m.body_count());
+}
+BENCHMARK(BM_BroadPhaseRebuild)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond);
+
+void BM_NarrowRejected(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, 1e-3);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);  // caches the separating planes
+  for (auto _ : state) {
+    contact_forces(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.contacts.data());
+  }
+  const auto& cw = p.w.contact;
+  state.counters["candidates"] = static_cast<double>(cw.candidates.size());
+  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cw.candidates.size()));
+}
+BENCHMARK(BM_NarrowRejected)->Unit(benchmark::kMicrosecond);
+
+void BM_NarrowOverlapping(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  for (auto _ : state) {
+    contact_forces(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.contacts.data());
+  }
+  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+}
+BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
