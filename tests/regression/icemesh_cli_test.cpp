@@ -2,6 +2,8 @@
 // must give one error line, a non-zero exit and no file at all.
 #include <catch2/catch.hpp>
 
+#include "regression/cli_support.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,40 +18,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
+using Result = ice::test::CommandResult;
+Result run(const std::string& args) { return ice::test::run_tool("icemesh", args); }
+
+struct Dir : ice::test::TempDir {
+  Dir() : TempDir("icemesh_cli_") {}
 };
 
-Result run(const std::string& args) {
-  const std::string exe = std::string(ICE_BINARY_DIR) + "/bin/icemesh";
-  REQUIRE(fs::exists(exe));  // built by `make build` / `make test`
-  Result r;
-  FILE* p = popen((exe + " " + args + " 2>&1").c_str(), "r");
-  REQUIRE(p);
-  char buf[4096];
-  while (size_t k = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
-  const int s = pclose(p);
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return r;
-}
-
-struct Dir {
-  fs::path path;
-  Dir() {
-    path = fs::temp_directory_path() / ("icemesh_cli_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-};
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+int lines(const std::string& s) { return ice::test::count_lines(s); }
 
 }  // namespace
 
