@@ -3,6 +3,8 @@
 #   make test   install what is missing, build, run every test through ctest
 # Other targets: deps, build, bench, asan-test, clean.
 
+MAKEFLAGS += --no-print-directory
+
 BUILD   ?= build/release
 PRESET  ?= release
 JOBS    ?= $(shell nproc)
