@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# `make bench`: runs every benchmark in BENCH_DIR, one after the other, on one
+# core each (taskset when present) so figures are comparable; results go to
+# out/bench/<name>.json and a console summary. Record figures you quote in
+# docs/performance.md with this command and the commit.
+set -euo pipefail
+DIR=${1:?usage: run.sh BENCH_DIR}
+OUT=out/bench
+mkdir -p "$OUT"
+PIN=(); command -v taskset >/dev/null && PIN=(taskset -c 0)
+for b in "$DIR"/*; do
+  [ -x "$b" ] || continue
+  name=$(basename "$b")
+  echo "== $name"
+  "${PIN[@]}" "$b" --benchmark_out="$OUT/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
+done
+echo "bench: results in $OUT/"
