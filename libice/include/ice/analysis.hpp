@@ -36,7 +36,7 @@ struct FLRecord {
   std::vector<double> vertical;          // V [N]
   std::vector<double> lateral;           // [N]
   // Weight of the ice resting on the structure [N], when the run stores it
-  // in supported_weight_dataset (icesim does not yet: empty, and the
+  // in supported_weight_dataset (older runs do not: empty, and the
   // correlation is then not reported).
   std::vector<double> supported_weight;
   std::size_t size() const { return time.size(); }

@@ -35,10 +35,15 @@ double contact_time_step_limit(const Model& m);
 // velocities before and after integration (w.velocity_mid,
 // w.angular_velocity_mid): the work the integrator really did, less what
 // the pair's springs stored. Call after integration, before the ledger
-// residual. If it is not called, the next broad_phase / contact_forces
-// books the same amounts from the velocities it finds (one step late).
+// residual; step() calls it in the record stage. If it is not called, the
+// next broad_phase / contact_forces books the same amounts from the
+// velocities it finds (one step late).
 // contact_forces itself sets the stored term contact_elastic.
 void record_contact_energy(const Model& m, State& s, Workspace& w);
+// Net weight [N] of the ice resting on each structure (one entry per
+// Model::structures): gravity less buoyancy, never negative, of the distinct
+// dynamic bodies touching a body of the structure at the last contact stage.
+std::vector<double> supported_weight(const Model& m, const State& s);
 
 // ContactParams with every 0 ("derive") replaced by its documented rule:
 //   k_n = E / h_c, h_c = ice thickness;  k_t = k_n h_c^2 * 2(1-nu)/(2-nu);

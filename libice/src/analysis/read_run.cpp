@@ -31,8 +31,8 @@ FLRecord read_fl_record(const std::string& run_path, const std::string& structur
     throw Error("'" + run_path + "': " + e.what());
   }
   r.run_status = run.status();
-  // Not written by icesim yet: /loads/supported_weight [S x ns] f64, the
-  // weight of the ice resting on each structure [N]. Read when present.
+  // /loads/supported_weight [S x ns] f64, the weight of the ice resting on
+  // each structure [N]: read when present (runs before it existed lack it).
   const h5::File f = h5::File::open_read(run_path);
   if (f.exists(supported_weight_dataset)) {
     std::vector<hsize_t> dims;

@@ -31,6 +31,10 @@ double pearson_correlation(const std::vector<double>& x, const std::vector<doubl
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = std::min(x.size(), y.size());
   if (n < 2) return nan;
+  // A constant series has no correlation (its rounded mean would leave
+  // spurious deviations of a few ulp that the sums below would correlate).
+  auto constant = [n](const std::vector<double>& v) { return std::all_of(v.begin(), v.begin() + n, [&](double a) { return a == v[0]; }); };
+  if (constant(x) || constant(y)) return nan;
   double mx = 0.0, my = 0.0;
   for (std::size_t i = 0; i < n; ++i) mx += x[i], my += y[i];
   mx /= static_cast<double>(n);

@@ -193,10 +193,6 @@ RunResult run_case(const RunOptions& opt) {
 
   Workspace w;
   auto save_checkpoint = [&] {
-    // Contact dissipation still pending in the workspace (booked at the next
-    // step otherwise, with the same velocities): book it now so the
-    // checkpointed ledger is complete and the resumed run adds the same bits.
-    if (m.switches.contact) book_contact_energy(m, s, w.contact, s.velocity, s.angular_velocity, false);
     writer->flush();
     CheckpointInfo info;
     info.case_json = c.resolved_json;

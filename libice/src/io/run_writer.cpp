@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ice/contact.hpp"
 #include "ice/run_file.hpp"
 #include "ice/version.hpp"
 
@@ -53,7 +54,7 @@ struct RunWriter::Appenders {
   h5::Appender<double> f_time, f_pushed;
   h5::Appender<std::int64_t> f_step;
   h5::Appender<float> f_position, f_orientation, f_velocity, f_angular, f_damage, f_vertices, f_speed, f_tdamage;
-  h5::Appender<double> l_time, l_pushed, l_force, l_moment;
+  h5::Appender<double> l_time, l_pushed, l_force, l_moment, l_weight;
   h5::Appender<std::int64_t> l_step, l_broken;
   std::vector<h5::Appender<double>> energy;
   // Vertex positions need the shapes and the per-triangle body.
@@ -191,6 +192,7 @@ void RunWriter::open_appenders(bool create) {
   make(a.l_step, "/loads/step", {}, 1024);
   make(a.l_force, "/loads/force", {ns, 3}, 1024);
   make(a.l_moment, "/loads/moment", {ns, 3}, 1024);
+  make(a.l_weight, "/loads/supported_weight", {ns}, 1024);
   make(a.l_broken, "/loads/broken_beams", {}, 1024);
   energy_names_.clear();
   for (const auto& [name, value] : energy_terms(EnergyLedger{})) {
@@ -203,6 +205,7 @@ void RunWriter::open_appenders(bool create) {
     if (ns == 0) {
       f.write<double>("/loads/force", {}, {0, 0, 3});
       f.write<double>("/loads/moment", {}, {0, 0, 3});
+      f.write<double>("/loads/supported_weight", {}, {0, 0});
     }
     if (nb == 0) f.write<float>("/frames/beam_damage", {}, {0, 0});
   }
@@ -264,6 +267,7 @@ std::unique_ptr<RunWriter> RunWriter::reopen(const std::string& path, const Mode
   cut(a.l_step, samples);
   cut_if(a.l_force, samples, structures);
   cut_if(a.l_moment, samples, structures);
+  cut_if(a.l_weight, samples, structures);
   cut(a.l_broken, samples);
   for (auto& e : a.energy) cut(e, samples);
   w->frames_ = frames;
@@ -354,6 +358,9 @@ void RunWriter::write_sample(const Model& m, const State& s) {
     }
     a.l_force.append(fbuf.data());
     a.l_moment.append(mbuf.data());
+    std::vector<double> weight = supported_weight(m, s);
+    weight.resize(static_cast<size_t>(structures_), 0.0);
+    a.l_weight.append(weight.data());
   }
   a.l_broken.append(&s.broken_beams);
   const auto terms = energy_terms(s.energy);

@@ -11,6 +11,7 @@
 #include <array>
 #include <vector>
 
+#include "ice/contact.hpp"
 #include "physics/stages.hpp"
 
 namespace ice {
@@ -75,6 +76,8 @@ void record_energy(const Model& m, State& s, Workspace& w) {
   e.beam_damping += damping;
   e.fracture += fracture;
   s.broken_beams += w.failures_this_step;
+  // The contact dissipation of this step, with the same mid-step velocities.
+  if (m.switches.contact) record_contact_energy(m, s, w);
 
   const double stored = e.kinetic + e.gravity_potential + e.buoyancy_potential + e.beam_elastic +
                         e.cohesive_elastic + e.contact_elastic;

@@ -217,6 +217,8 @@ TEST_CASE("correlation with the supported ice weight", "[analysis]") {
   for (int i = 0; i < 100; ++i) a.push_back(std::cos(2 * pi * i / 100.0)), b.push_back(std::sin(2 * pi * i / 100.0));
   CHECK(std::abs(pearson_correlation(a, b)) < 1e-12);
   CHECK(std::isnan(pearson_correlation({1, 1, 1}, {1, 2, 3})));
+  // A constant whose mean rounds (0.1 x 10 / 10 != 0.1 in floating point) is still constant.
+  CHECK(std::isnan(pearson_correlation(std::vector<double>(10, 0.1), {1, 2, 3, 4, 5, 6, 7, 8, 9, 10})));
 }
 
 namespace {

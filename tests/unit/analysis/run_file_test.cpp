@@ -232,6 +232,12 @@ TEST_CASE("icefl: foreign, empty and truncated files are one clear error and lea
 TEST_CASE("the supported ice weight is read when the run stores it and correlated with F", "[analysis][run]") {
   TempDir dir("weight");
   write_run(dir / "run.h5", 100);
+  CHECK(read_fl_record(dir / "run.h5").supported_weight.size() == 100);  // icesim writes it
+  {
+    // A run from before icesim recorded the weight: no weight, no correlation.
+    h5::File f = h5::File::open_write(dir / "run.h5");
+    REQUIRE(H5Ldelete(f.id(), supported_weight_dataset, H5P_DEFAULT) >= 0);
+  }
   CHECK(read_fl_record(dir / "run.h5").supported_weight.empty());
   {
     h5::File f = h5::File::open_write(dir / "run.h5");
