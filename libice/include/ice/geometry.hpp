@@ -99,6 +99,14 @@ struct Overlap {
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 
+// The overlap of A cut by the half-space `cut` (cut_a true) and B, or of A
+// and B cut (cut_a false): intersect(clip(a, cut), b) (resp. intersect(a,
+// clip(b, cut))) to rounding, in one pass without building the clipped
+// polyhedron (the elastic overlap of a crushed pair, whose crushed body is
+// blunted by a cut). No heap allocation within the fast path's limits (the
+// cut counts as one more plane of its body).
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a);
+
 namespace detail {
 // intersect() forced through its general (heap) path; for tests that check
 // both paths give identical bits.

@@ -11,32 +11,13 @@
 
 namespace ice {
 
-namespace {
-
-double length_scale(const ConvexPolyhedron& p, const Plane& h) {
-  double s = std::abs(h.offset);
-  for (const Vec3& v : p.vertices) s = std::max(s, v.cwiseAbs().maxCoeff());
-  return s;
-}
-
-}  // namespace
-
 ConvexPolyhedron clip(const ConvexPolyhedron& p, const Plane& h) {
   const int nv = static_cast<int>(p.vertices.size());
   if (nv == 0) return {};
-  // Vertices within eps of the plane are snapped onto it, so no sliver
-  // faces or near-duplicate vertices are made.
-  const double eps = 1e-12 * length_scale(p, h);
   std::vector<double> d(nv);
-  bool any_in = false, any_out = false;
-  for (int i = 0; i < nv; ++i) {
-    d[i] = h.signed_distance(p.vertices[i]);
-    if (std::abs(d[i]) <= eps) d[i] = 0.0;
-    any_in |= d[i] < 0.0;
-    any_out |= d[i] > 0.0;
-  }
-  if (!any_out) return p;
-  if (!any_in) return {};
+  const detail::CutSides sides = detail::cut_distances(p, h, d.data());
+  if (!sides.any_out) return p;
+  if (!sides.any_in) return {};
 
   ConvexPolyhedron out;
   std::vector<int> remap(nv, -1);

@@ -63,23 +63,39 @@ struct Accumulator {
   detail::PolygonScratch scratch;
   detail::VolumeSums sums;
   Vec3 area_vector = Vec3::Zero();
+  bool sum_b = false;                 // also sum the area vector of B's pieces
+  Vec3 area_vector_b = Vec3::Zero();  // (A cut by a half-space: S_A = -S_B, see intersect_cut)
 };
 
 // Clips face f of p by the planes of q that next_cut() yields (ncut of
-// them) and adds the piece. The first cut uses precomputed distances of p's
-// vertices, first[v * stride]; later cuts act on new vertices.
+// them; index q.planes.size() is q's extra cut plane q_cut) and adds the
+// piece. With pre (distances of p's vertices to p's own cut plane, some
+// of the face's > 0) the face is first cut by that plane. The first cut by
+// q uses precomputed distances of p's vertices, first[v * stride], unless
+// the face was cut before; later cuts act on new vertices.
 template <class NextCut>
-void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, const double* first, size_t stride,
-                  int ncut, NextCut next_cut, bool p_is_a, Accumulator& acc) {
+void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, const Plane* q_cut,
+                  const double* first, size_t stride, int ncut, NextCut next_cut, bool p_is_a, Accumulator& acc,
+                  const double* pre = nullptr) {
   const auto& loop = p.faces[f];
   const int n = static_cast<int>(loop.size());
+  const int nq = static_cast<int>(q.planes.size());
   Vec3* poly = acc.scratch.points(0, n);
   for (int k = 0; k < n; ++k) poly[k] = p.vertices[loop[k]];
   int m = n, which = 0;
+  if (pre) {
+    double* d = acc.scratch.distances(n);
+    for (int k = 0; k < n; ++k) d[k] = pre[loop[k]];
+    Vec3* out = acc.scratch.points(1, 2 * n);
+    m = detail::clip_polygon(poly, d, n, out);
+    poly = out;
+    which = 1;
+  }
   for (int c = 0; c < ncut && m >= 3; ++c) {
-    const Plane& pl = q.planes[next_cut()];
+    const int j = next_cut();
+    const Plane& pl = j < nq ? q.planes[j] : *q_cut;
     double* d = acc.scratch.distances(m);
-    if (c == 0) {
+    if (c == 0 && !pre) {
       for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
     } else {
       for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
@@ -94,6 +110,7 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
   const detail::FaceSums fs = detail::face_sums(poly, m, own.normal, acc.o);
   acc.sums.add(fs, own.offset - own.normal.dot(acc.o));
   if (p_is_a) acc.area_vector += fs.area * own.normal;
+  else if (acc.sum_b) acc.area_vector_b += fs.area * own.normal;
 }
 
 Overlap finish(const Accumulator& acc) {
@@ -101,12 +118,19 @@ Overlap finish(const Accumulator& acc) {
   if (!(acc.sums.volume > 0.0) || !std::isfinite(acc.sums.volume)) return r;
   r.volume = acc.sums.volume;
   r.centroid = acc.o + acc.sums.moment / acc.sums.volume;
-  r.area_vector_a = acc.area_vector;
-  r.area = acc.area_vector.norm();
+  r.area_vector_a = acc.sum_b ? Vec3(-acc.area_vector_b) : acc.area_vector;
+  r.area = r.area_vector_a.norm();
   return r;
 }
 
 // ---- fast path: at most 64 faces and 64 vertices per body -----------------
+
+// A body's optional half-space cut (intersect_cut) as seen by the fast
+// path: the plane, and the distances of the body's vertices to it.
+struct BodyCut {
+  const Plane* plane = nullptr;
+  const double* d = nullptr;
+};
 
 struct SideMasks {
   // Per vertex of p, bit j for plane j of q: outside (d > 0), not inside
@@ -115,7 +139,8 @@ struct SideMasks {
   // Per face of p: OR of out, AND of nonneg, AND of near over its vertices.
   uint64_t face_out[kMaxFaces], face_nonneg[kMaxFaces], face_near[kMaxFaces];
   uint64_t same[kMaxFaces];  // coplanar-same planes of q, per face of p
-  double d[kMaxEntries];     // d[v * nq + j], vertex-major
+  double d[kMaxEntries];     // d[v * stride + j], vertex-major
+  size_t stride = 0;         // planes of q, and q's cut plane if any
 };
 
 // The planes of a body as columns (structure of arrays), so that the
@@ -123,14 +148,17 @@ struct SideMasks {
 struct PlaneColumns {
   const double *nx, *ny, *nz, *off;
   int n = 0;
-  void set(const ConvexPolyhedron& q, double* buf) {  // buf holds 4 x planes
-    n = static_cast<int>(q.planes.size());
+  // buf holds 4 x planes; extra (q's cut plane) goes last.
+  void set(const ConvexPolyhedron& q, double* buf, const Plane* extra = nullptr) {
+    const int nq = static_cast<int>(q.planes.size());
+    n = nq + (extra ? 1 : 0);
     double* w[4] = {buf, buf + n, buf + 2 * n, buf + 3 * n};
     for (int j = 0; j < n; ++j) {
-      w[0][j] = q.planes[j].normal.x();
-      w[1][j] = q.planes[j].normal.y();
-      w[2][j] = q.planes[j].normal.z();
-      w[3][j] = q.planes[j].offset;
+      const Plane& pl = j < nq ? q.planes[j] : *extra;
+      w[0][j] = pl.normal.x();
+      w[1][j] = pl.normal.y();
+      w[2][j] = pl.normal.z();
+      w[3][j] = pl.offset;
     }
     nx = w[0], ny = w[1], nz = w[2], off = w[3];
   }
@@ -164,11 +192,13 @@ inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_
   }
 }
 
-void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, double eps, SideMasks& s) {
-  const int np = static_cast<int>(p.vertices.size()), nq = static_cast<int>(q.planes.size());
+void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane* q_cut, double eps, SideMasks& s) {
+  const int np = static_cast<int>(p.vertices.size());
   PlaneColumns cols;
   double buf[4 * kMaxFaces];
-  cols.set(q, buf);
+  cols.set(q, buf, q_cut);
+  const int nq = cols.n;
+  s.stride = static_cast<size_t>(nq);
   for (int v = 0; v < np; ++v) {
     double* dv = s.d + static_cast<size_t>(v) * nq;
     distances_to_planes(cols, p.vertices[v], dv);
@@ -189,10 +219,10 @@ void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, double eps, 
   }
 }
 
-void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const SideMasks& s, bool p_is_a,
-                     Accumulator& acc) {
+void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const ConvexPolyhedron& q, const BodyCut& q_cut,
+                     const SideMasks& s, bool p_is_a, Accumulator& acc) {
   const int nf = static_cast<int>(p.faces.size());
-  const size_t nq = q.planes.size();
+  const size_t nq = s.stride;
   for (int f = 0; f < nf; ++f) {
     uint64_t cuts = s.face_out[f], gone = s.face_nonneg[f];
     if (p_is_a) {  // coplanar-same planes of B do not cut A's face
@@ -202,6 +232,13 @@ void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const
       continue;  // the face is counted on A
     }
     if (gone) continue;  // wholly outside (or on) some plane of q
+    const double* pre = nullptr;  // p's own cut applies to this face
+    if (p_cut.plane) {
+      double mn = INFINITY, mx = -INFINITY;
+      for (int v : p.faces[f]) mn = std::min(mn, p_cut.d[v]), mx = std::max(mx, p_cut.d[v]);
+      if (mn >= 0.0) continue;  // cut off
+      if (mx > 0.0) pre = p_cut.d;
+    }
     const int ncut = std::popcount(cuts);
     const double* first = ncut ? s.d + std::countr_zero(cuts) : nullptr;
     auto next_cut = [&cuts]() {
@@ -209,34 +246,49 @@ void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const
       cuts &= cuts - 1;
       return j;
     };
-    clip_and_add(p, f, q, first, nq, ncut, next_cut, p_is_a, acc);
+    clip_and_add(p, f, q, q_cut.plane, first, nq, ncut, next_cut, p_is_a, acc, pre);
   }
 }
 
-Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o) {
+// A n B, or with a cut (at most one of cut_a, cut_b) (A n H) n B or
+// A n (B n H). The cut plane is one more plane of its body, index
+// faces.size(), with no face of its own: the reference point o then lies
+// on it, so its face adds nothing to the volume sums, and its area follows
+// from the closed surface (finish).
+Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o,
+                        const BodyCut& cut_a = {}, const BodyCut& cut_b = {}) {
   SideMasks ma, mb;  // a against b's planes, b against a's planes
-  classify(a, b, eps, ma);
-  classify(b, a, eps, mb);
+  classify(a, b, cut_b.plane, eps, ma);
+  classify(b, a, cut_a.plane, eps, mb);
   // Coplanar pairs: face i of A near plane j of B, or face j of B near plane i of A.
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
+  const auto plane_a = [&](int i) -> const Plane& { return i < nfa ? a.planes[i] : *cut_a.plane; };
+  const auto plane_b = [&](int j) -> const Plane& { return j < nfb ? b.planes[j] : *cut_b.plane; };
   for (int i = 0; i < nfa; ++i)
     for (uint64_t bits = ma.face_near[i]; bits; bits &= bits - 1) {
       const int j = std::countr_zero(bits);
-      const Rule r = parallel_rule(a.planes[i], b.planes[j]);
+      const Rule r = parallel_rule(a.planes[i], plane_b(j));
       if (r == Rule::opposite) return {};  // touching face to face: A n B lies in the plane
-      if (r == Rule::same) ma.same[i] |= uint64_t{1} << j, mb.same[j] |= uint64_t{1} << i;
+      if (r == Rule::same) {
+        ma.same[i] |= uint64_t{1} << j;
+        if (j < nfb) mb.same[j] |= uint64_t{1} << i;
+      }
     }
   for (int j = 0; j < nfb; ++j)
     for (uint64_t bits = mb.face_near[j]; bits; bits &= bits - 1) {
       const int i = std::countr_zero(bits);
-      const Rule r = parallel_rule(a.planes[i], b.planes[j]);
+      const Rule r = parallel_rule(plane_a(i), b.planes[j]);
       if (r == Rule::opposite) return {};
-      if (r == Rule::same) ma.same[i] |= uint64_t{1} << j, mb.same[j] |= uint64_t{1} << i;
+      if (r == Rule::same) {
+        if (i < nfa) ma.same[i] |= uint64_t{1} << j;
+        mb.same[j] |= uint64_t{1} << i;
+      }
     }
   Accumulator acc;
   acc.o = o;
-  add_faces_small(a, b, ma, true, acc);
-  add_faces_small(b, a, mb, false, acc);
+  acc.sum_b = cut_a.plane != nullptr;  // S_A includes A's cut face: take -S_B
+  add_faces_small(a, cut_a, b, cut_b, ma, true, acc);
+  add_faces_small(b, cut_b, a, cut_a, mb, false, acc);
   return finish(acc);
 }
 
@@ -289,7 +341,7 @@ void add_faces_general(const ConvexPolyhedron& p, const ConvexPolyhedron& q, con
     if (gone) continue;
     const double* first = ncut ? d.data() + cuts[0] * np : nullptr;
     int next = 0;
-    clip_and_add(p, f, q, first, 1, ncut, [&]() { return cuts[next++]; }, p_is_a, acc);
+    clip_and_add(p, f, q, nullptr, first, 1, ncut, [&]() { return cuts[next++]; }, p_is_a, acc);
   }
 }
 
@@ -313,27 +365,56 @@ Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, 
   return finish(acc);
 }
 
-Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, bool allow_small) {
-  if (a.vertices.empty() || b.vertices.empty() || a.faces.empty() || b.faces.empty()) return {};
+// p's side of the fast path fits; extra: q has a cut plane (one more plane).
+bool small_enough(const ConvexPolyhedron& p, const ConvexPolyhedron& q, size_t extra = 0) {
+  return p.faces.size() <= kMaxFaces && p.vertices.size() <= kMaxFaces && q.planes.size() + extra <= kMaxFaces &&
+         p.vertices.size() * (q.planes.size() + extra) <= kMaxEntries;
+}
+
+// The cheap rejections shared by intersect and intersect_cut (false: A n B
+// is certainly empty), then the coplanar tolerance and the reference point.
+bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double& eps, Vec3& o) {
+  if (a.vertices.empty() || b.vertices.empty() || a.faces.empty() || b.faces.empty()) return false;
   const BoundingSphere sa = bounding_sphere(a), sb = bounding_sphere(b);
   const double reach = sa.radius + sb.radius;
-  if ((sa.center - sb.center).squaredNorm() > reach * reach) return {};
-  if (separated_by_planes(a, b) || separated_by_planes(b, a)) return {};
-
+  if ((sa.center - sb.center).squaredNorm() > reach * reach) return false;
+  if (separated_by_planes(a, b) || separated_by_planes(b, a)) return false;
   const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
-  const double eps = kCoplanar * scale;
-  const Vec3 o = 0.5 * (sa.center + sb.center);
-  const auto small = [](const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
-    return p.faces.size() <= kMaxFaces && p.vertices.size() <= kMaxFaces &&
-           p.vertices.size() * q.planes.size() <= kMaxEntries;
-  };
-  if (allow_small && small(a, b) && small(b, a)) return intersect_small(a, b, eps, o);
+  eps = kCoplanar * scale;
+  o = 0.5 * (sa.center + sb.center);
+  return true;
+}
+
+Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, bool allow_small) {
+  double eps;
+  Vec3 o;
+  if (!prepare(a, b, eps, o)) return {};
+  if (allow_small && small_enough(a, b) && small_enough(b, a)) return intersect_small(a, b, eps, o);
   return intersect_general(a, b, eps, o);
 }
 
 }  // namespace
 
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) { return intersect_dispatch(a, b, true); }
+
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a) {
+  const ConvexPolyhedron& p = cut_a ? a : b;
+  const ConvexPolyhedron& q = cut_a ? b : a;
+  const size_t nv = p.vertices.size();
+  if (nv == 0) return {};
+  if (!small_enough(p, q) || !small_enough(q, p, 1))  // large bodies: the general path on the clipped body
+    return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
+  double d[kMaxFaces];  // distances to the cut, snapped as clip does
+  const detail::CutSides sides = detail::cut_distances(p, cut, d);
+  if (!sides.any_out) return intersect(a, b);  // the cut removes nothing
+  if (!sides.any_in) return {};                // nothing is left
+  double eps;
+  Vec3 o;
+  if (!prepare(a, b, eps, o)) return {};  // A n B empty, so is the cut one
+  o -= cut.signed_distance(o) * cut.normal;  // on the cut plane
+  const BodyCut c{&cut, d};
+  return cut_a ? intersect_small(a, b, eps, o, c, {}) : intersect_small(a, b, eps, o, {}, c);
+}
 
 Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
   return intersect_dispatch(a, b, false);

@@ -2,7 +2,8 @@
 // law and every choice are written out in docs/theory.md, "Contact").
 // Narrow phase per broad-phase candidate, cheapest test first: bonded pair,
 // bounding spheres, the cached separating direction, face directions of both
-// bodies, and only then the exact overlap polyhedron (intersect). The first
+// bodies (pairs new this step only), and only then the exact overlap
+// polyhedron (intersect, or intersect_cut for a crushed pair). The first
 // three only reject pairs that are certainly apart (by a margin), so the
 // forces depend on the State alone, never on the cache.
 #include <algorithm>
@@ -275,8 +276,11 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       ++plane_rejects;
       continue;
     }
+    // A pair that touched at the last step most likely still does: the
+    // face-direction search would only cost time (intersect rejects apart
+    // pairs by itself, with the same result).
     Vec3 dir;
-    if (find_separating_direction(wa, wb, margin, dir)) {
+    if (cw.history_of[k] < 0 && find_separating_direction(wa, wb, margin, dir)) {
       cw.separating_plane[k].normal = dir;
       cw.has_plane[k] = 1;
       ++plane_rejects;
@@ -299,8 +303,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       Plane cut;
       cut.normal = R * h.cut_normal;
       cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
-      const ConvexPolyhedron blunted = clip(cb == a ? wa : wb, cut);
-      if (!blunted.empty()) o = cb == a ? intersect(blunted, wb) : intersect(wa, blunted);
+      o = intersect_cut(wa, wb, cut, cb == a);
       if (o.empty() || !(o.area > 0.0)) {
         const Overlap full = intersect(wa, wb);
         if (full.empty() || !(full.area > 0.0)) continue;  // apart: the cut is forgotten
