@@ -7,11 +7,13 @@
 //  - BM_NarrowRejected: the same pile with 1 mm gaps (bounding spheres
 //    overlap, separating planes reject), items = candidate pairs;
 //  - BM_NarrowOverlapping: items = touching pairs of the overlapping pile
-//    (narrow phase + force law per pair, no broad phase).
+//    (narrow phase + force law per pair, no broad phase);
+//  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <random>
+#include <vector>
 
 #include "ice/contact.hpp"
 #include "ice/model.hpp"
@@ -120,6 +122,38 @@ void BM_NarrowOverlapping(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
+
+// The geometry kernel's share of BM_NarrowOverlapping: the same touching
+// pairs (with their crushing cuts, from the pairs' history) through
+// intersect / intersect_cut alone; items = touching pairs.
+void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);  // the cuts made at the first call are in place
+  const auto& world = p.w.contact.world;
+  std::vector<Plane> cut(p.s.contacts.size());
+  for (std::size_t k = 0; k < cut.size(); ++k) {
+    const ContactPair& h = p.s.contacts[k];
+    if (h.cut_body < 0) continue;
+    const int cb = h.cut_body == 0 ? h.a : h.b;
+    cut[k].normal = p.s.orientation[cb].toRotationMatrix() * h.cut_normal;
+    cut[k].offset = h.cut_offset + cut[k].normal.dot(p.s.position[cb]);
+  }
+  for (auto _ : state) {
+    double v = 0.0;
+    for (std::size_t k = 0; k < cut.size(); ++k) {
+      const ContactPair& h = p.s.contacts[k];
+      const Overlap o = h.cut_body < 0 ? intersect(world[h.a], world[h.b])
+                                       : intersect_cut(world[h.a], world[h.b], cut[k], h.cut_body == 0);
+      v += o.volume;
+    }
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cut.size()));
+}
+BENCHMARK(BM_NarrowOverlappingKernelOnly)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

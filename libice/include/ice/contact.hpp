@@ -136,6 +136,8 @@ struct ContactWorkspace {
   std::vector<Plane> separating_plane;       // per candidate, world frame
   std::vector<std::uint8_t> has_plane;       // per candidate
   std::vector<ContactSlot> slot;             // per candidate
+  std::vector<std::uint8_t> slot_active;     // per candidate: slot[k].active, compact (loops over
+                                             // candidates read this, not the large slots); 1 = maybe
   std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
   std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
   std::vector<std::uint8_t> in_candidate;    // per body

@@ -195,6 +195,7 @@ void rebuild(const Model& m, const State& s, ContactWorkspace& cw) {
   cw.separating_plane = std::move(plane);
   cw.has_plane = std::move(has);
   cw.slot.resize(cw.candidates.size());
+  cw.slot_active.assign(cw.candidates.size(), 1);  // slots now stale: contact_forces clears each
 
   cw.in_candidate.assign(n, 0);
   for (const auto& c : cw.candidates) cw.in_candidate[c.a] = cw.in_candidate[c.b] = 1;

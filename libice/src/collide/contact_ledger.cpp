@@ -20,7 +20,9 @@ void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const s
   const std::size_t nb = std::min(velocity.size(), angular_velocity.size());
   const double dt = m.dt;
   double damping = 0.0, plastic = 0.0, friction = 0.0;
+  const bool compact = cw.slot_active.size() == cw.slot.size();
   for (std::size_t k = 0; k < cw.candidates.size() && k < cw.slot.size(); ++k) {
+    if (compact && !cw.slot_active[k]) continue;  // (1 = maybe active: the slot says)
     const ContactSlot& slot = cw.slot[k];
     if (!slot.active) continue;
     const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;

@@ -100,6 +100,11 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
     } else {
       for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
     }
+    // (the shortcuts give what clip_polygon would: all kept, or none)
+    double dmin = d[0], dmax = d[0];
+    for (int k = 1; k < m; ++k) dmin = std::min(dmin, d[k]), dmax = std::max(dmax, d[k]);
+    if (dmax <= 0.0) continue;  // earlier cuts removed all this plane would
+    if (dmin > 0.0) return;
     Vec3* out = acc.scratch.points(1 - which, 2 * m);
     m = detail::clip_polygon(poly, d, m, out);
     poly = out;

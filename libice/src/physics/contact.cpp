@@ -255,25 +255,37 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   }
 
   const double dt = m.dt;
+  // A slot is written only when its pair touches or just stopped touching,
+  // so the large slots of pairs that stay apart are never touched.
+  if (cw.slot_active.size() != cw.slot.size()) cw.slot_active.assign(cw.slot.size(), 1);
+  auto reject = [&cw](std::int64_t k) {
+    if (!cw.slot_active[k]) return;
+    cw.slot[k].active = 0;
+    cw.slot_active[k] = 0;
+  };
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : sphere_rejects, plane_rejects, clipped, touching)
   for (std::int64_t k = 0; k < ncand; ++k) {
     const ContactCandidate& cd = cw.candidates[k];
     ContactSlot& slot = cw.slot[k];
-    slot.active = 0;
     const int a = cd.a, b = cd.b;
-    if (cd.beam >= 0 && cd.beam < static_cast<int>(s.bond.size()) && s.bond[cd.beam] != BondState::broken) continue;
+    if (cd.beam >= 0 && cd.beam < static_cast<int>(s.bond.size()) && s.bond[cd.beam] != BondState::broken) {
+      reject(k);
+      continue;
+    }
     const double rsum = m.radius[a] + m.radius[b];
     const double margin = 1e-9 * std::max(1.0, rsum);
     const Vec3 d = s.position[b] - s.position[a];
     if (d.squaredNorm() > (rsum + margin) * (rsum + margin)) {
       ++sphere_rejects;
+      reject(k);
       continue;
     }
     const ConvexPolyhedron& wa = cw.world[a];
     const ConvexPolyhedron& wb = cw.world[b];
     if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
       ++plane_rejects;
+      reject(k);
       continue;
     }
     // A pair that touched at the last step most likely still does: the
@@ -284,6 +296,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       cw.separating_plane[k].normal = dir;
       cw.has_plane[k] = 1;
       ++plane_rejects;
+      reject(k);
       continue;
     }
     cw.has_plane[k] = 0;
@@ -306,13 +319,19 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       o = intersect_cut(wa, wb, cut, cb == a);
       if (o.empty() || !(o.area > 0.0)) {
         const Overlap full = intersect(wa, wb);
-        if (full.empty() || !(full.area > 0.0)) continue;  // apart: the cut is forgotten
+        if (full.empty() || !(full.area > 0.0)) {
+          reject(k);
+          continue;  // apart: the cut is forgotten
+        }
         o = Overlap{};
         apart = true;
       }
     } else {
       o = intersect(wa, wb);
-      if (o.empty() || !(o.area > 0.0)) continue;
+      if (o.empty() || !(o.area > 0.0)) {
+        reject(k);
+        continue;
+      }
     }
     const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
     const Vec3 vrel = apart ? Vec3::Zero()
@@ -326,6 +345,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
     if (slot.result.yielded) crush(m, s, wa, wb, o, slot.result, h);
     slot.active = 1;
+    cw.slot_active[k] = 1;
     ++touching;
     slot.history = h;
     slot.point = apart ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
@@ -346,8 +366,8 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   double stored = 0.0;
   const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
   for (std::int64_t k = 0; k < ncand; ++k) {
+    if (!cw.slot_active[k]) continue;
     const ContactSlot& slot = cw.slot[k];
-    if (!slot.active) continue;
     s.contacts.push_back(slot.history);
     stored += slot.result.stored;
     if (have_structure_of) {
@@ -376,7 +396,9 @@ void gather_contacts(const Model& m, const State& s, Workspace& w) {
   if (!m.switches.contact) return;
   const ContactWorkspace& cw = w.contact;
   const std::size_t nb = w.force.size();
+  const bool compact = cw.slot_active.size() == cw.slot.size();
   for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
+    if (!(compact ? cw.slot_active[k] : cw.slot[k].active)) continue;
     const ContactSlot& slot = cw.slot[k];
     if (!slot.active) continue;
     const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
