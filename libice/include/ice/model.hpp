@@ -135,6 +135,10 @@ struct Model {
   // Beam adjacency per body (CSR): beams of body i are
   // body_beams[body_beam_start[i] .. body_beam_start[i+1]).
   std::vector<std::int32_t> body_beam_start, body_beams;
+  // The two bodies of every beam, a flat copy of Beam::a / Beam::b for the
+  // per-step loops (a Beam is ~200 bytes; reading it only for its ends would
+  // stream the whole array through the cache every step).
+  std::vector<std::array<std::int32_t, 2>> beam_ends;
 
   // Derived by finalize() (docs/theory.md).
   std::vector<BeamCoefficients> beam_coef;   // per beam
@@ -144,6 +148,13 @@ struct Model {
   std::vector<std::int32_t> face_start;
   std::vector<double> face_area;
   std::vector<Vec3> face_centroid, face_normal;
+  // The same shapes flat, in body order, for the water stage: vertices of
+  // body i are vertex[vertex_start[i] .. vertex_start[i+1]) (body frame);
+  // global face f's loop is face_loop[face_loop_start[f] .. face_loop_start[f+1])
+  // (indices local to the body's vertices).
+  std::vector<std::int32_t> vertex_start;
+  std::vector<Vec3> vertex;
+  std::vector<std::int32_t> face_loop_start, face_loop;
   int driven_count = 0;                      // number of driven bodies
   double initial_buoyancy_potential = 0.0;   // [J], so ledger potentials start at 0
   FailureCriterion failure_criterion = nullptr;  // nullptr: mixed_mode_failure

@@ -113,13 +113,23 @@ void finalize(Model& m) {
     }
   }
 
-  // Faces in the body frame (drag).
+  m.beam_ends.resize(nb);
+  for (int k = 0; k < nb; ++k) m.beam_ends[k] = {m.beams[k].a, m.beams[k].b};
+
+  // Faces in the body frame (drag), and the shapes flat (water).
   m.face_start.assign(n + 1, 0);
   m.face_area.clear(), m.face_centroid.clear(), m.face_normal.clear();
+  m.vertex_start.assign(n + 1, 0);
+  m.vertex.clear(), m.face_loop.clear();
+  m.face_loop_start.assign(1, 0);
   for (int i = 0; i < n; ++i) {
     const ConvexPolyhedron& p = m.shape[i];
+    m.vertex.insert(m.vertex.end(), p.vertices.begin(), p.vertices.end());
+    m.vertex_start[i + 1] = static_cast<int>(m.vertex.size());
     for (std::size_t f = 0; f < p.faces.size(); ++f) {
       const auto& loop = p.faces[f];
+      m.face_loop.insert(m.face_loop.end(), loop.begin(), loop.end());
+      m.face_loop_start.push_back(static_cast<int>(m.face_loop.size()));
       Vec3 area_vec = Vec3::Zero(), moment = Vec3::Zero();
       const Vec3& o = p.vertices[loop[0]];
       for (std::size_t k = 1; k + 1 < loop.size(); ++k) {

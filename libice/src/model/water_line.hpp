@@ -19,6 +19,7 @@ struct Submerged {
 };
 
 inline constexpr int max_waterline_face_vertices = 64;
+inline constexpr int max_waterline_body_vertices = 256;
 
 // face(f, area, centroid) is called for every face with a submerged part
 // (body frame), unless the body is wholly submerged (then the caller uses
@@ -34,56 +35,65 @@ inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const V
     return s;
   }
   if (offset <= -r) return s;
-  const ConvexPolyhedron& shape = m.shape[body];
   const Vec3 up = R.row(2).transpose();
   const Vec3 o = offset * up;  // reference point on the plane
+  // Flat shape arrays (Model::vertex, face_loop): contiguous in body order.
+  const int v0 = m.vertex_start[body], nvb = m.vertex_start[body + 1] - v0;
+  if (nvb > max_waterline_body_vertices) throw Error("water: a body with more than 256 vertices");
+  const Vec3* vert = m.vertex.data() + v0;
+  double dist[max_waterline_body_vertices];  // height of each vertex over the water plane
+  bool any_wet = false;
+  for (int k = 0; k < nvb; ++k) {
+    dist[k] = up.dot(vert[k]) - offset;
+    any_wet |= dist[k] < 0.0;
+  }
+  if (!any_wet) return s;
   double volume = 0.0;
   Vec3 moment = Vec3::Zero();
-  double dist[max_waterline_face_vertices];
   Vec3 poly[2 * max_waterline_face_vertices];
-  const int nf = static_cast<int>(shape.faces.size());
+  const int f0 = m.face_start[body], nf = m.face_start[body + 1] - f0;
   for (int f = 0; f < nf; ++f) {
-    const auto& loop = shape.faces[f];
-    const int nv = static_cast<int>(loop.size());
+    const std::int32_t* loop = m.face_loop.data() + m.face_loop_start[f0 + f];
+    const int nv = m.face_loop_start[f0 + f + 1] - m.face_loop_start[f0 + f];
     if (nv > max_waterline_face_vertices) throw Error("water: a face with more than 64 vertices");
-    bool any_wet = false, any_dry = false;
+    bool face_wet = false, face_dry = false;
     for (int k = 0; k < nv; ++k) {
-      dist[k] = up.dot(shape.vertices[loop[k]]) - offset;
-      any_wet |= dist[k] < 0.0;
-      any_dry |= dist[k] > 0.0;
+      face_wet |= dist[loop[k]] < 0.0;
+      face_dry |= dist[loop[k]] > 0.0;
     }
-    if (!any_wet) continue;
+    if (!face_wet) continue;
     int n = 0;
-    if (!any_dry) {
-      for (int k = 0; k < nv; ++k) poly[n++] = shape.vertices[loop[k]];
+    if (!face_dry) {
+      for (int k = 0; k < nv; ++k) poly[n++] = vert[loop[k]];
     } else {
       for (int k = 0; k < nv; ++k) {
         const int k1 = k + 1 == nv ? 0 : k + 1;
-        const double di = dist[k], dj = dist[k1];
-        const Vec3& vi = shape.vertices[loop[k]];
+        const double di = dist[loop[k]], dj = dist[loop[k1]];
+        const Vec3& vi = vert[loop[k]];
         if (di <= 0.0) poly[n++] = vi;
         if ((di < 0.0 && dj > 0.0) || (di > 0.0 && dj < 0.0)) {
           const double t = di / (di - dj);
-          poly[n++] = vi + t * (shape.vertices[loop[k1]] - vi);
+          poly[n++] = vi + t * (vert[loop[k1]] - vi);
         }
       }
     }
     if (n < 3) continue;
-    const Vec3& normal = shape.planes[f].normal;
+    const Vec3& normal = m.face_normal[f0 + f];
     double area = 0.0;
     Vec3 area_moment = Vec3::Zero();
     const Vec3 p0 = poly[0];
     const double h0 = (p0 - o).dot(normal);  // height of the fan's apex over the face plane
     for (int k = 1; k + 1 < n; ++k) {
       const double a = 0.5 * (poly[k] - p0).cross(poly[k + 1] - p0).dot(normal);
-      const Vec3 sum = p0 + poly[k] + poly[k + 1];
       area += a;
-      area_moment += a * sum;
-      // Tetrahedron (o, p0, pk, pk+1): volume a h0 / 3, centroid (o + sum) / 4.
-      const double v = a * h0 / 3.0;
-      volume += v;
-      moment += v * (o + sum);
+      area_moment += a * (p0 + poly[k] + poly[k + 1]);
     }
+    // The pyramid (apex o, this face as base): volume A h0 / 3, centroid
+    // (o + 3 c) / 4 with c = area_moment / (3 A) the face's centroid; summed
+    // over the fan's tetrahedra this is exact for the planar face.
+    const double v = area * h0 / 3.0;
+    volume += v;
+    moment += (h0 / 3.0) * (area * o + area_moment);
     if (area > 0.0) face(f, area, Vec3(area_moment / (3.0 * area)));
   }
   if (volume > 0.0) {

@@ -15,7 +15,7 @@ void beam_forces(const Model& m, State& s, Workspace& w) {
   for (int k = 0; k < nb; ++k) {
     if (s.bond[k] != BondState::intact) continue;
     const BeamCoefficients& c = m.beam_coef[k];
-    const int a = m.beams[k].a, b = m.beams[k].b;
+    const auto [a, b] = m.beam_ends[k];
     const BeamDeformation d = beam_deformation(c, w.rotation[a], w.rotation[b], s.position[a], s.position[b],
                                                s.velocity[a], s.velocity[b], s.angular_velocity[a],
                                                s.angular_velocity[b]);

@@ -32,6 +32,13 @@ inline Vec3 rotation_vector(const Mat3& R) {
   const double sn = s.norm();
   const double c = 0.5 * (R.trace() - 1.0);
   if (sn < 1e-12) return s;  // angle/sin(angle) = 1 to machine precision
+  if (sn < 1e-3 && c > 0.0) {
+    // angle / sin(angle) = asin(x)/x by its series in x^2 (beams of an intact
+    // sheet turn by far less than 1e-3 rad): the next term, 35 x^8/1152, is
+    // below 1e-25 here, and it saves the atan2.
+    const double x2 = sn * sn;
+    return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0)))) * s;
+  }
   return (std::atan2(sn, c) / sn) * s;
 }
 

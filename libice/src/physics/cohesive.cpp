@@ -29,7 +29,7 @@ void cohesive_links(const Model& m, State& s, Workspace& w) {
       continue;
     }
     const BeamCoefficients& c = m.beam_coef[k];
-    const int a = m.beams[k].a, b = m.beams[k].b;
+    const auto [a, b] = m.beam_ends[k];
     const BeamDeformation d = beam_deformation(c, w.rotation[a], w.rotation[b], s.position[a], s.position[b],
                                                s.velocity[a], s.velocity[b], s.angular_velocity[a],
                                                s.angular_velocity[b]);

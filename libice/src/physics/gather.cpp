@@ -17,7 +17,7 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
     for (int e = m.body_beam_start[i]; e < m.body_beam_start[i + 1]; ++e) {
       const int k = m.body_beams[e];
       const auto& slot = w.beam_slot[k];
-      if (m.beams[k].a == i) {
+      if (m.beam_ends[k][0] == i) {
         f += slot[0], t += slot[1];
       } else {
         f += slot[2], t += slot[3];

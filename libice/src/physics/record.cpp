@@ -57,7 +57,7 @@ void record_energy(const Model& m, State& s, Workspace& w) {
     const int end = std::min(nb, (c + 1) * chunk);
     for (int k = c * chunk; k < end; ++k) {
       if (s.bond[k] == BondState::broken && w.beam_fracture[k] == 0.0) continue;
-      const int a = m.beams[k].a, b = m.beams[k].b;
+      const auto [a, b] = m.beam_ends[k];
       const auto& d = w.beam_damping_slot[k];
       damp -= dt * (d[0].dot(w.velocity_mid[b] - w.velocity_mid[a]) + d[1].dot(w.angular_velocity_mid[a]) +
                     d[2].dot(w.angular_velocity_mid[b]));

@@ -27,6 +27,8 @@ std::vector<double> supported_weight(const Model& m, const State& s) {
   std::sort(resting.begin(), resting.end());
   resting.erase(std::unique(resting.begin(), resting.end()), resting.end());
   const bool water = m.switches.water && m.water.enabled;
+  if (water && !resting.empty() && m.vertex_start.size() != static_cast<std::size_t>(n) + 1)
+    throw Error("supported_weight: the model has no flat shapes; call finalize() first");
   for (const auto& [k, i] : resting) {
     double submerged = 0.0;
     if (water) {

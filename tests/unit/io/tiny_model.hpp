@@ -43,6 +43,7 @@ inline Model tiny_model() {
   s.bodies = {2};
   s.width = 4.6;
   m.structures.push_back(s);
+  finalize(m);  // the derived arrays (beam ends, flat shapes) that the writer's loads need
   m.dt = 1e-3;
   return m;
 }

@@ -40,6 +40,23 @@ TEST_CASE("A rigid rotation of a bonded pair, also standing vertical, loads no b
   }
 }
 
+TEST_CASE("A twisted beam carries the torsion moment GJ/L x twist, small and large twists alike", "[physics][beam]") {
+  // Each node turns by half the twist relative to the element frame: the
+  // rotation-vector logarithm takes its small-angle series below 1e-3 rad
+  // and atan2 above, and both must give the exact angle.
+  for (const double twist : {2e-4, 1.9e-3, 2.1e-3, 0.02, 0.5}) {
+    Model m = pair_model(Vec3(0.045, 0, 0));
+    State s = initial_state(m);
+    Workspace w;
+    s.orientation[1] = Quat(Eigen::AngleAxisd(twist, Vec3::UnitX()));
+    step(m, s, w);
+    const Vec3 torque_b = w.beam_slot[0][3];
+    INFO("twist " << twist << " rad");
+    CHECK(std::abs(torque_b.x()) == Approx(m.beam_coef[0].torsion * twist).epsilon(1e-13));
+    CHECK(torque_b.x() * twist < 0.0);  // it resists the twist
+  }
+}
+
 TEST_CASE("Free spin: unit quaternion and kinetic energy kept", "[physics][integrate]") {
   Model m;
   m.switches.gravity = m.switches.water = m.water.enabled = m.switches.contact = false;
