@@ -135,6 +135,7 @@ Overlap finish(const Accumulator& acc) {
 struct BodyCut {
   const Plane* plane = nullptr;
   const double* d = nullptr;
+  uint64_t through_o = 0;  // faces whose planes pass through the reference point: they add nothing
 };
 
 struct SideMasks {
@@ -237,6 +238,7 @@ void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const Conv
       continue;  // the face is counted on A
     }
     if (gone) continue;  // wholly outside (or on) some plane of q
+    if (p_cut.through_o >> f & 1) continue;  // (only the cut body: its area vector is not summed)
     const double* pre = nullptr;  // p's own cut applies to this face
     if (p_cut.plane) {
       double mn = INFINITY, mx = -INFINITY;
@@ -416,8 +418,39 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
   double eps;
   Vec3 o;
   if (!prepare(a, b, eps, o)) return {};  // A n B empty, so is the cut one
-  o -= cut.signed_distance(o) * cut.normal;  // on the cut plane
-  const BodyCut c{&cut, d};
+  BodyCut c{&cut, d};
+  // The reference point on the cut plane, so the cut face adds nothing to
+  // the sums. Better: at the corner where the cut meets two faces of the
+  // cut body that it crosses (near the overlap, which lies at the cut):
+  // their pieces then add nothing either, and the cut body's pieces count
+  // only for volume and moment (S_A comes from the other body's pieces or
+  // is A's own), so they are skipped.
+  const int nf = static_cast<int>(p.faces.size());
+  int f1 = -1, f2 = -1;
+  double best = 0.5;  // |det| of the three unit normals: the corner must be well conditioned
+  uint64_t crossing = 0;
+  for (int f = 0; f < nf; ++f) {
+    double mn = INFINITY, mx = -INFINITY;
+    for (int v : p.faces[f]) mn = std::min(mn, d[v]), mx = std::max(mx, d[v]);
+    if (mn < 0.0 && mx > 0.0) crossing |= uint64_t{1} << f;
+  }
+  for (uint64_t i = crossing; i; i &= i - 1) {
+    const int fi = std::countr_zero(i);
+    const Vec3 ci = cut.normal.cross(p.planes[fi].normal);
+    for (uint64_t j = i & (i - 1); j; j &= j - 1) {
+      const int fj = std::countr_zero(j);
+      const double det = std::abs(ci.dot(p.planes[fj].normal));
+      if (det > best) best = det, f1 = fi, f2 = fj;
+    }
+  }
+  if (f1 >= 0) {
+    const Vec3 &n0 = cut.normal, &n1 = p.planes[f1].normal, &n2 = p.planes[f2].normal;
+    const double det = n0.dot(n1.cross(n2));
+    o = (cut.offset * n1.cross(n2) + p.planes[f1].offset * n2.cross(n0) + p.planes[f2].offset * n0.cross(n1)) / det;
+    c.through_o = uint64_t{1} << f1 | uint64_t{1} << f2;
+  } else {
+    o -= cut.signed_distance(o) * cut.normal;
+  }
   return cut_a ? intersect_small(a, b, eps, o, c, {}) : intersect_small(a, b, eps, o, {}, c);
 }
 
