@@ -32,7 +32,9 @@ endif()
 # No -ffast-math: results must be bit-identical for any thread count and
 # across restarts, and NaN checks must work.
 if(ICE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: the sanitizers' own advice for usable speed (Eigen at -O0 makes the
+  # physics tests 20x slower); debug info and assertions stay.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
