@@ -28,6 +28,9 @@ namespace {
 // entries of each vertex-to-plane distance table.
 constexpr size_t kMaxFaces = 64;
 constexpr size_t kMaxEntries = 1024;
+// Up to kLanes planes are stored as kLanes columns, zero padded, so that a
+// point's distances to all of them are one fixed-width vector operation.
+constexpr int kLanes = 8;
 
 // Relative tolerances of the coplanar-face rule: a face of A and a face of B
 // are one plane when their normals agree to kParallel (sine of the angle)
@@ -145,7 +148,7 @@ struct SideMasks {
   // Per face of p: OR of out, AND of nonneg, AND of near over its vertices.
   uint64_t face_out[kMaxFaces], face_nonneg[kMaxFaces], face_near[kMaxFaces];
   uint64_t same[kMaxFaces];  // coplanar-same planes of q, per face of p
-  double d[kMaxEntries];     // d[v * stride + j], vertex-major
+  double d[kMaxEntries + kLanes];  // d[v * stride + j], vertex-major (+ room for padded writes)
   size_t stride = 0;         // planes of q, and q's cut plane if any
 };
 
@@ -154,13 +157,17 @@ struct SideMasks {
 struct PlaneColumns {
   const double *nx, *ny, *nz, *off;
   int n = 0;
-  // buf holds 4 x planes; extra (q's cut plane) goes last.
+  int lanes = 0;  // columns stored: kLanes (padded) when n <= kLanes, else n
+  // buf holds 4 x max(planes, kLanes); extra (q's cut plane) goes last.
   void set(const ConvexPolyhedron& q, double* buf, const Plane* extra = nullptr) {
     const int nq = static_cast<int>(q.planes.size());
     n = nq + (extra ? 1 : 0);
-    double* w[4] = {buf, buf + n, buf + 2 * n, buf + 3 * n};
-    for (int j = 0; j < n; ++j) {
-      const Plane& pl = j < nq ? q.planes[j] : *extra;
+    lanes = std::max(n, kLanes);
+    const int L = lanes;
+    double* w[4] = {buf, buf + L, buf + 2 * L, buf + 3 * L};
+    const Plane none{Vec3::Zero(), 0.0};
+    for (int j = 0; j < L; ++j) {
+      const Plane& pl = j < nq ? q.planes[j] : j < n ? *extra : none;
       w[0][j] = pl.normal.x();
       w[1][j] = pl.normal.y();
       w[2][j] = pl.normal.z();
@@ -170,10 +177,15 @@ struct PlaneColumns {
   }
 };
 
-// Signed distances of x to every plane. Not inlined: both intersection paths
+// Signed distances of x to every plane into d[0..n), d holding c.lanes
+// values (the padding gets zeros). Not inlined: both intersection paths
 // call this one function, so their distances are the same bits.
 [[gnu::noinline]] void distances_to_planes(const PlaneColumns& c, const Vec3& x, double* d) {
   const double px = x.x(), py = x.y(), pz = x.z();
+  if (c.lanes == kLanes) {
+    for (int j = 0; j < kLanes; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
+    return;
+  }
   for (int j = 0; j < c.n; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
 }
 
@@ -181,6 +193,16 @@ struct PlaneColumns {
 inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_t& nonneg, uint64_t& near) {
   out = nonneg = near = 0;
   int j = 0;
+#if defined(__AVX512F__)
+  if (n <= kLanes) {  // d holds kLanes values (distances_to_planes)
+    const __m512d x = _mm512_loadu_pd(d), zero = _mm512_setzero_pd(), e = _mm512_set1_pd(eps);
+    const unsigned keep = (1u << n) - 1;
+    out = _mm512_cmp_pd_mask(x, zero, _CMP_GT_OQ) & keep;
+    nonneg = _mm512_cmp_pd_mask(x, zero, _CMP_GE_OQ) & keep;
+    near = _mm512_cmp_pd_mask(_mm512_abs_pd(x), e, _CMP_LE_OQ) & keep;
+    return;
+  }
+#endif
 #if defined(__AVX2__)
   const __m256d zero = _mm256_setzero_pd(), e = _mm256_set1_pd(eps);
   const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
@@ -304,7 +326,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
 // d[j * np + v]: distance of p's vertex v to q's plane j.
 std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
   const size_t np = p.vertices.size(), nq = q.planes.size();
-  std::vector<double> d(nq * np), buf(4 * nq), dv(nq);
+  std::vector<double> d(nq * np), buf(4 * std::max<size_t>(nq, kLanes)), dv(std::max<size_t>(nq, kLanes));
   PlaneColumns cols;
   cols.set(q, buf.data());
   for (size_t v = 0; v < np; ++v) {
