@@ -3,6 +3,7 @@
 // floating prism, mass properties and convex hull.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -36,6 +37,53 @@ void BM_IntersectOverlappingHexPrisms(benchmark::State& state) {
   state.counters["volume_m3"] = o.volume;
 }
 BENCHMARK(BM_IntersectOverlappingHexPrisms);
+
+// The overlapping pair with A blunted by a cut (a crushed contact): the
+// one-pass intersect_cut against building clip(A) and intersecting it
+// (which it must equal to rounding).
+Plane blunting_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
+  const Overlap full = intersect(a, b);
+  const Vec3 n = full.area_vector_a / full.area;  // from A into B
+  double tip = -INFINITY;
+  for (const Vec3& v : a.vertices) tip = std::max(tip, n.dot(v));
+  return Plane{n, tip - 0.002};  // 2 mm off A's deepest point
+}
+
+void BM_IntersectCutOverlappingHexPrisms(benchmark::State& state) {
+  const auto a = hex_element(tilt(0.05, Vec3(1, 2, 0)), Vec3(3.0, 1.0, 0.0));
+  const auto b = hex_element(tilt(0.3, Vec3(0.2, 0.1, 1)), Vec3(3.0 + 0.185, 1.02, 0.004));
+  const Plane cut = blunting_cut(a, b);
+  const Overlap o = intersect_cut(a, b, cut, true), ref = intersect(clip(a, cut), b);
+  if (!(o.volume > 0.0)) state.SkipWithError("cut pair does not overlap");
+  if (std::abs(o.volume - ref.volume) > 1e-12 * ref.volume || (o.centroid - ref.centroid).norm() > 1e-12 ||
+      (o.area_vector_a - ref.area_vector_a).norm() > 1e-12 * ref.area)
+    state.SkipWithError("intersect_cut disagrees with intersect(clip(a, cut), b)");
+  // The same with B blunted instead.
+  const Vec3 n = intersect(a, b).area_vector_a.normalized();
+  double tip = INFINITY;
+  for (const Vec3& v : b.vertices) tip = std::min(tip, n.dot(v));
+  const Plane cut_b{-n, -(tip + 0.002)};
+  const Overlap ob = intersect_cut(a, b, cut_b, false), rb = intersect(a, clip(b, cut_b));
+  if (!(ob.volume > 0.0) || std::abs(ob.volume - rb.volume) > 1e-12 * rb.volume ||
+      (ob.centroid - rb.centroid).norm() > 1e-12 || (ob.area_vector_a - rb.area_vector_a).norm() > 1e-12 * rb.area)
+    state.SkipWithError("intersect_cut disagrees with intersect(a, clip(b, cut))");
+  for (auto _ : state) {
+    Overlap r = intersect_cut(a, b, cut, true);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_IntersectCutOverlappingHexPrisms);
+
+void BM_ClipThenIntersectOverlappingHexPrisms(benchmark::State& state) {
+  const auto a = hex_element(tilt(0.05, Vec3(1, 2, 0)), Vec3(3.0, 1.0, 0.0));
+  const auto b = hex_element(tilt(0.3, Vec3(0.2, 0.1, 1)), Vec3(3.0 + 0.185, 1.02, 0.004));
+  const Plane cut = blunting_cut(a, b);
+  for (auto _ : state) {
+    Overlap r = intersect(clip(a, cut), b);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_ClipThenIntersectOverlappingHexPrisms);
 
 // Same pair moved 1 mm apart: bounding spheres overlap, a face plane separates.
 void BM_IntersectNearMissHexPrisms(benchmark::State& state) {
