@@ -8,6 +8,8 @@
 // (so they give identical bits): a fast one for bodies of at most 64 faces
 // and 64 vertices (faces x vertices <= 1024), with per-vertex bit masks of plane sides and everything on
 // the stack, and a general one with heap tables for larger bodies.
+// intersect_cut (a crushed contact: one body blunted by a half-space) runs
+// the fast path with the cut as one more plane of its body, and no face.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -138,6 +140,8 @@ Overlap finish(const Accumulator& acc) {
 struct BodyCut {
   const Plane* plane = nullptr;
   const double* d = nullptr;
+  uint64_t cut_off = 0;    // faces wholly on or outside the cut
+  uint64_t crossing = 0;   // faces the cut crosses
   uint64_t through_o = 0;  // faces whose planes pass through the reference point: they add nothing
 };
 
@@ -263,10 +267,8 @@ void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const Conv
     if (p_cut.through_o >> f & 1) continue;  // (only the cut body: its area vector is not summed)
     const double* pre = nullptr;  // p's own cut applies to this face
     if (p_cut.plane) {
-      double mn = INFINITY, mx = -INFINITY;
-      for (int v : p.faces[f]) mn = std::min(mn, p_cut.d[v]), mx = std::max(mx, p_cut.d[v]);
-      if (mn >= 0.0) continue;  // cut off
-      if (mx > 0.0) pre = p_cut.d;
+      if (p_cut.cut_off >> f & 1) continue;
+      if (p_cut.crossing >> f & 1) pre = p_cut.d;
     }
     const int ncut = std::popcount(cuts);
     const double* first = ncut ? s.d + std::countr_zero(cuts) : nullptr;
@@ -450,13 +452,13 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
   const int nf = static_cast<int>(p.faces.size());
   int f1 = -1, f2 = -1;
   double best = 0.5;  // |det| of the three unit normals: the corner must be well conditioned
-  uint64_t crossing = 0;
   for (int f = 0; f < nf; ++f) {
     double mn = INFINITY, mx = -INFINITY;
     for (int v : p.faces[f]) mn = std::min(mn, d[v]), mx = std::max(mx, d[v]);
-    if (mn < 0.0 && mx > 0.0) crossing |= uint64_t{1} << f;
+    if (mn >= 0.0) c.cut_off |= uint64_t{1} << f;
+    else if (mx > 0.0) c.crossing |= uint64_t{1} << f;
   }
-  for (uint64_t i = crossing; i; i &= i - 1) {
+  for (uint64_t i = c.crossing; i; i &= i - 1) {
     const int fi = std::countr_zero(i);
     const Vec3 ci = cut.normal.cross(p.planes[fi].normal);
     for (uint64_t j = i & (i - 1); j; j &= j - 1) {
