@@ -1,16 +1,21 @@
-// Stable time step estimate (docs/theory.md, "Time step"). For each beam,
-// the largest eigenfrequency of its 12 x 12 Timoshenko stiffness with the
-// mass and rotary inertia of its two end bodies, each shared among the
-// body's beams (mass / number of beams): by the element eigenvalue
-// inequality (Irons) this bounds the largest frequency of the assembled
-// lattice. With the beam's stiffness-proportional damping (beta) that mode
-// has zeta = beta omega / 2, and the explicit scheme with lagged damping is
-// stable for dt <= (2 / omega) (sqrt(1 + zeta^2) - zeta). The limit is the
-// smallest over the beams (and the contact springs' limit once contact is
-// on), without a safety factor.
+// Stable time step estimate (docs/theory.md, "Time step"). The beam
+// lattice is assembled (every beam's 12 x 12 Timoshenko stiffness, the
+// bodies' masses and rotary inertias) and the Lanczos method finds the top
+// eigenvalues of M^(-1/2) K M^(-1/2) (omega^2) and of M^(-1/2) C M^(-1/2)
+// (c, the damping rate; C = sum of beta_k K_k, the beams' stiffness-
+// proportional damping). A mode with frequency w_i and damping rate c_i is
+// stable in the explicit scheme for dt <= 2 / (sqrt(w_i^2 + c_i^2/4) + c_i/2)
+// (= (2/w)(sqrt(1 + zeta^2) - zeta), zeta = c/(2w)), which falls with both, so
+// dt = 2 / (sqrt(omega^2 + c^2/4) + c/2) bounds every mode. The limit is
+// that, and the contact springs' limit once contact is on, without a safety
+// factor. (An earlier estimate took the largest single-beam eigenvalue with
+// each body's mass shared among its beams: safe by Irons' inequality, but
+// 2.3x below the measured limit of the paper's sheet.)
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -55,32 +60,109 @@ Mat3 sqrt_spd(const Mat3& A) {
 
 }  // namespace
 
-double stable_time_step(const Model& m) {
-  const int nb = m.beam_count();
-  double limit = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : limit)
-  for (int k = 0; k < nb; ++k) {
-    const Beam& beam = m.beams[k];
-    const Mat3& F = beam.frame;
-    Mat12 S = Mat12::Zero();  // (M_e)^(-1/2), block diagonal
-    const int ends[2] = {beam.a, beam.b};
-    for (int e = 0; e < 2; ++e) {
-      const int i = ends[e];
-      const double share = m.body_beam_start[i + 1] - m.body_beam_start[i];
-      S.block<3, 3>(6 * e, 6 * e) = std::sqrt(m.inv_mass[i] * share) * Mat3::Identity();
-      S.block<3, 3>(6 * e + 3, 6 * e + 3) = sqrt_spd(share * F.transpose() * m.inv_inertia[i] * F);
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+
+// Largest eigenvalue of a symmetric operator by the Lanczos method from a
+// fixed random start (no reorthogonalisation: only the top Ritz value is
+// wanted, and it converges long before orthogonality is lost). Ritz values
+// are lower bounds that rise towards the eigenvalue; stops when the top one
+// moves less than 1e-9 relative over five steps (checked every five).
+template <class Apply>
+double top_eigenvalue(int n, Apply&& apply, int max_iterations, int& iterations) {
+  std::vector<Vec6> q(n), q_prev(n, Vec6::Zero()), w(n);
+  std::mt19937_64 rng(12345);  // fixed seed: the same estimate always
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& v : q)
+    for (int c = 0; c < 6; ++c) v[c] = u(rng);
+  auto dot = [n](const std::vector<Vec6>& a, const std::vector<Vec6>& b) {
+    double d = 0.0;
+    for (int i = 0; i < n; ++i) d += a[i].dot(b[i]);
+    return d;
+  };
+  const double q0 = std::sqrt(dot(q, q));
+  for (auto& v : q) v /= q0;
+  std::vector<double> alpha, beta;
+  double top = 0.0, previous = 0.0;
+  for (int it = 1; it <= max_iterations; ++it) {
+    apply(q, w);
+    const double a = dot(q, w);
+    alpha.push_back(a);
+    const double b_prev = beta.empty() ? 0.0 : beta.back();
+    for (int i = 0; i < n; ++i) w[i] -= a * q[i] + b_prev * q_prev[i];
+    const double b = std::sqrt(dot(w, w));
+    iterations = it;
+    const bool exhausted = !(b > 1e-14 * std::abs(a));  // invariant subspace: the Ritz values are exact
+    if (it % 5 == 0 || exhausted || it == max_iterations) {
+      Eigen::MatrixXd T = Eigen::MatrixXd::Zero(it, it);
+      for (int k = 0; k < it; ++k) {
+        T(k, k) = alpha[k];
+        if (k + 1 < it) T(k, k + 1) = T(k + 1, k) = beta[k];
+      }
+      top = std::max(top, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(T, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      if (exhausted || (previous > 0.0 && top - previous <= 1e-9 * top)) break;
+      previous = top;
     }
-    const Mat12 A = S * local_stiffness(beam) * S;
-    Eigen::SelfAdjointEigenSolver<Mat12> es(A, Eigen::EigenvaluesOnly);
-    const double lambda = es.eigenvalues().maxCoeff();
-    if (!(lambda > 0.0)) continue;
-    const double omega = std::sqrt(lambda);
-    const double zeta = 0.5 * m.beam_coef[k].damping_time * omega;
-    limit = std::min(limit, 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta));
+    beta.push_back(b);
+    std::swap(q_prev, q);
+    for (int i = 0; i < n; ++i) q[i] = w[i] / b;
   }
-#if ICE_HAVE_CONTACT
+  return top;
+}
+
+}  // namespace
+
+LatticeSpectrum lattice_spectrum(const Model& m, int max_iterations) {
+  LatticeSpectrum r;
+  const int n = m.body_count(), nb = m.beam_count();
+  if (nb == 0) return r;
+  // S = M^(-1/2) per body (world = body frame at t = 0); 0 for driven and fixed.
+  std::vector<Mat3> s_rot(n);
+  std::vector<double> s_lin(n);
+  for (int i = 0; i < n; ++i) {
+    s_lin[i] = std::sqrt(m.inv_mass[i]);
+    s_rot[i] = sqrt_spd(m.inv_inertia[i]);
+  }
+  std::vector<Mat12> K(nb);
+  for (int k = 0; k < nb; ++k) K[k] = local_stiffness(m.beams[k]);
+  // y = S (sum_k weight_k K_k) S x, each K_k in its beam's frame.
+  auto operator_of = [&](bool damping) {
+    return [&, damping](const std::vector<Vec6>& x, std::vector<Vec6>& y) {
+      for (auto& v : y) v.setZero();
+      for (int k = 0; k < nb; ++k) {
+        const Mat3& F = m.beams[k].frame;
+        const int ends[2] = {m.beams[k].a, m.beams[k].b};
+        Vec12 d;
+        for (int e = 0; e < 2; ++e) {
+          d.segment<3>(6 * e) = F.transpose() * (s_lin[ends[e]] * x[ends[e]].head<3>());
+          d.segment<3>(6 * e + 3) = F.transpose() * (s_rot[ends[e]] * x[ends[e]].tail<3>());
+        }
+        Vec12 f = K[k] * d;
+        if (damping) f *= m.beam_coef[k].damping_time;
+        for (int e = 0; e < 2; ++e) {
+          y[ends[e]].head<3>() += s_lin[ends[e]] * (F * f.segment<3>(6 * e));
+          y[ends[e]].tail<3>() += s_rot[ends[e]] * (F * f.segment<3>(6 * e + 3));
+        }
+      }
+    };
+  };
+  int it_k = 0, it_c = 0;
+  r.omega = std::sqrt(std::max(0.0, top_eigenvalue(n, operator_of(false), max_iterations, it_k)));
+  r.damping = std::max(0.0, top_eigenvalue(n, operator_of(true), max_iterations, it_c));
+  r.iterations = std::max(it_k, it_c);
+  return r;
+}
+
+double LatticeSpectrum::time_step_limit() const {
+  if (!(omega > 0.0)) return std::numeric_limits<double>::infinity();
+  return 2.0 / (std::sqrt(omega * omega + 0.25 * damping * damping) + 0.5 * damping);
+}
+
+double stable_time_step(const Model& m) {
+  double limit = lattice_spectrum(m).time_step_limit();
   if (m.switches.contact) limit = std::min(limit, contact_time_step_limit(m));
-#endif
   return limit;
 }
 

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "ice/mesh.hpp"
 #include "ice/step.hpp"
 
 using namespace ice;
@@ -95,6 +96,47 @@ TEST_CASE("Stable time step: 0.9 x limit stays bounded, 1.2 x limit diverges", "
   };
   CHECK(peak(0.9) < 0.01);
   CHECK(peak(1.2) > 1.0);
+}
+
+TEST_CASE("Stable time step of a floating CVT sheet: tight, 0.9 x stays bounded, 1.15 x diverges", "[physics][timestep]") {
+  // The assembled lattice's estimate (Lanczos) is close to the real limit,
+  // unlike a per-beam bound: just above it the sheet blows up.
+  MeshOptions o;
+  o.thickness = 0.045;
+  o.elements = 120;
+  o.seed = 3;
+  const SheetMesh mesh = make_sheet_mesh(rect_outline(1.5, 3.0), o);
+  Model base;
+  base.switches.fracture = base.switches.contact = false;
+  const double draft = base.ice_density / base.water.density * o.thickness;
+  for (int i = 0; i < mesh.cell_count(); ++i)
+    add_body(base, ConvexPolyhedron::prism(mesh.cells[i], -draft, o.thickness - draft), base.ice_density,
+             BodyKind::dynamic, BodyRole::ice);
+  for (int k = 0; k < mesh.beam_count(); ++k) add_beam(base, mesh.beam_cells[k][0], mesh.beam_cells[k][1], mesh.beam_section(k));
+  finalize(base);
+  const double limit = stable_time_step(base);
+  auto peak = [&](double factor) -> double {
+    Model m = base;
+    m.dt = factor * limit;
+    State s = initial_state(m);
+    for (int i = 0; i < m.body_count(); ++i) {  // a deterministic, mode-rich kick
+      s.velocity[i] = 1e-3 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1.0));
+      s.angular_velocity[i] = 0.1 * Vec3(std::cos(0.9 * i), std::sin(1.7 * i), std::cos(3.1 * i));
+    }
+    Workspace w;
+    double vmax = 0.0;
+    try {
+      for (int k = 0; k < 3000; ++k) {
+        step(m, s, w);
+        for (const Vec3& v : s.velocity) vmax = std::max(vmax, v.norm());
+      }
+    } catch (const NumericalError&) {
+      return INFINITY;
+    }
+    return vmax;
+  };
+  CHECK(peak(0.9) < 0.01);
+  CHECK(peak(1.15) > 1.0);
 }
 
 TEST_CASE("Mixed-mode failure criterion", "[physics][failure]") {
