@@ -122,29 +122,31 @@ Region::Region(const Outline& outline) : outer_(outline.outer) {
   }
 }
 
-std::vector<int> Region::candidates(const Box& b) const {
-  std::vector<int> out;
+template <class Visit>
+bool Region::for_each_segment_near(const Box& b, Visit&& visit) const {
   auto clampi = [&](double t) { return std::clamp(static_cast<int>(std::floor(t)), 0, grid_ - 1); };
   const int x0 = clampi((b.lo.x() - box_.lo.x()) / cell_size_.x()), x1 = clampi((b.hi.x() - box_.lo.x()) / cell_size_.x());
   const int y0 = clampi((b.lo.y() - box_.lo.y()) / cell_size_.y()), y1 = clampi((b.hi.y() - box_.lo.y()) / cell_size_.y());
   for (int i = x0; i <= x1; ++i)
     for (int j = y0; j <= y1; ++j)
       for (int s : buckets_[static_cast<size_t>(i * grid_ + j)])
-        if (segments_[s].box.overlaps(b)) out.push_back(s);
+        if (segments_[s].box.overlaps(b) && !visit(s)) return false;
+  return true;
+}
+
+std::vector<int> Region::candidates(const Box& b) const {
+  std::vector<int> out;
+  for_each_segment_near(b, [&](int s) {
+    out.push_back(s);
+    return true;
+  });
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
 bool Region::near_boundary(const Box& b) const {
-  auto clampi = [&](double t) { return std::clamp(static_cast<int>(std::floor(t)), 0, grid_ - 1); };
-  const int x0 = clampi((b.lo.x() - box_.lo.x()) / cell_size_.x()), x1 = clampi((b.hi.x() - box_.lo.x()) / cell_size_.x());
-  const int y0 = clampi((b.lo.y() - box_.lo.y()) / cell_size_.y()), y1 = clampi((b.hi.y() - box_.lo.y()) / cell_size_.y());
-  for (int i = x0; i <= x1; ++i)
-    for (int j = y0; j <= y1; ++j)
-      for (int s : buckets_[static_cast<size_t>(i * grid_ + j)])
-        if (segments_[s].box.overlaps(b)) return true;
-  return false;
+  return !for_each_segment_near(b, [](int) { return false; });  // stops at the first
 }
 
 bool Region::contains(const Vec2& p) const {

@@ -53,6 +53,11 @@ class Region {
     int hole = -1;              // or of a hole
   };
   std::vector<int> candidates(const Box& b) const;
+  // Calls visit(segment) for every boundary segment whose box overlaps b
+  // (a segment spanning buckets may come more than once) until visit
+  // returns false; returns false if it was stopped.
+  template <class Visit>
+  bool for_each_segment_near(const Box& b, Visit&& visit) const;
   bool cut_by_hole(CellPolygon& poly, int hole) const;
 
   std::vector<Vec2> outer_;
