@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_support.hpp"
 #include "ice/checkpoint.hpp"
 #include "ice/run_case.hpp"
 #include "ice/run_file.hpp"
@@ -33,16 +34,8 @@ const char* const small_case = R"({
   "output": {"frame_interval": 0.004, "load_interval": 0.001}
 })";
 
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& name) {
-    path = fs::temp_directory_path() / ("icesim_regression_" + std::to_string(getpid()) + "_" + name);
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-};
+// A fresh temporary folder per test (cli_support.hpp).
+using Dir = test::TempDir;
 
 RunOptions options(const Dir& d, const std::string& out, double until, std::ostringstream& sink) {
   const std::string case_path = d / "case.json";
@@ -88,7 +81,7 @@ const std::vector<std::string> run_sets = {"/frames/time",     "/frames/position
 }  // namespace
 
 TEST_CASE("icesim: a short driven run writes a complete, readable run file", "[regression][icesim]") {
-  Dir d("e2e");
+  Dir d("icesim_regression_e2e_");
   std::ostringstream sink;
   const RunResult r = run_case(options(d, "run.h5", 0.02, sink));
   REQUIRE(r.status == "complete");
@@ -132,7 +125,7 @@ TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run"
       std::vector<std::string>{"contact.enabled=false", "beams.fracture=false"},
       std::vector<std::string>{"contact.enabled=false", "beams.fracture=false", "water.enabled=false"});
   INFO("variant " << (variant.empty() ? std::string("full") : variant.back()) << " " << variant.size());
-  Dir d("resume");
+  Dir d("icesim_regression_resume_");
   std::ostringstream sink;
   RunOptions o = options(d, "straight.h5", 0.03, sink);
   o.sets = variant;
@@ -174,7 +167,7 @@ TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run"
 }
 
 TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and checkpoints", "[regression][icesim]") {
-  Dir d("sigint");
+  Dir d("icesim_regression_sigint_");
   std::ostringstream sink;
   RunOptions o = options(d, "run.h5", 1000.0, sink);  // would run for hours
   const pid_t pid = fork();
@@ -203,7 +196,7 @@ TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and check
 }
 
 TEST_CASE("icesim: bad input gives one clear error and writes nothing", "[regression][icesim]") {
-  Dir d("bad");
+  Dir d("icesim_regression_bad_");
   std::ostringstream sink;
   {
     RunOptions o = options(d, "run.h5", 0.01, sink);
