@@ -8,6 +8,17 @@ target_link_libraries(ice_test_main PUBLIC Catch2::Catch2)
 target_compile_definitions(ice_test_main PUBLIC
   ICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ICE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Under the sanitizers, leaks inside system libraries we cannot fix are
+# suppressed (tests/sanitizer/lsan.supp); the environment reaches the tools
+# the regression tests start, too.
+# They also run several times slower: a longer timeout there.
+set(ice_test_environment "")
+set(ice_test_timeout 300)
+if(ICE_SANITIZE)
+  set(ice_test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+  set(ice_test_timeout 1200)
+endif()
+
 # ice_test_dir(<folder> <executable> <libraries...>)
 function(ice_test_dir dir name)
   file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -15,7 +26,7 @@ function(ice_test_dir dir name)
     add_executable(${name} ${srcs})
     target_link_libraries(${name} PRIVATE ice_test_main ${ARGN})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${ice_test_timeout} ENVIRONMENT "${ice_test_environment}")
   endif()
 endfunction()
 
