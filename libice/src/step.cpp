@@ -58,18 +58,14 @@ void step(const Model& m, State& s, Workspace& w) {
   const bool water = m.switches.water && m.water.enabled;
   w.failures_this_step = 0;
   run_stage(w, stage_drive, [&] { drive_bodies(m, s, w); });
-#if ICE_HAVE_CONTACT
   if (m.switches.contact) run_stage(w, stage_broadphase, [&] { broad_phase(m, s, w); });
-#endif
   if (m.beam_count() > 0) {
     run_stage(w, stage_beams, [&] { beam_forces(m, s, w); });
     // Only once some beam has failed (an intact sheet pays nothing).
     if (m.switches.fracture && (s.broken_beams > 0 || w.failures_this_step > 0))
       run_stage(w, stage_cohesive, [&] { cohesive_links(m, s, w); });
   }
-#if ICE_HAVE_CONTACT
   if (m.switches.contact) run_stage(w, stage_contact, [&] { contact_forces(m, s, w); });
-#endif
   if (water) run_stage(w, stage_water, [&] { water_forces(m, s, w); });
   run_stage(w, stage_gravity, [&] { gravity_forces(m, s, w); });
   run_stage(w, stage_gather, [&] { gather_forces(m, s, w); });

@@ -26,9 +26,7 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
     w.force[i] = f;
     w.torque[i] = t;
   }
-#if ICE_HAVE_CONTACT
   if (m.switches.contact) gather_contacts(m, s, w);
-#endif
   if (!s.external_force.empty()) {
     for (int i = 0; i < n; ++i)
       if (m.kind[i] == BodyKind::dynamic) w.force[i] += s.external_force[i];

@@ -4,10 +4,6 @@
 #pragma once
 #include "ice/step.hpp"
 
-// 1 once the contact engineer's broad_phase, contact_forces,
-// gather_contacts and contact_time_step_limit are defined (ice/contact.hpp).
-#define ICE_HAVE_CONTACT 1
-
 namespace ice {
 // Loops over fewer items than this run serially: a parallel region costs
 // more than it saves on tiny models. Results are identical either way.
