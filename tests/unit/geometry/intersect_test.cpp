@@ -298,3 +298,38 @@ TEST_CASE("grid-aligned boxes under a common rotation: coplanar faces only up to
   }
   CHECK(coplanar_pairs > 300);
 }
+
+TEST_CASE("intersect_cut equals intersecting the clipped body, either body cut", "[geometry][intersect]") {
+  // The crushed pair's elastic overlap: A (or B) blunted by a cut plane
+  // through the overlap, against building the clipped body and intersecting.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const ConvexPolyhedron a = test::random_prism(rng, Vec3::Zero(), 0.0);
+    const ConvexPolyhedron b = test::random_prism(rng, Vec3::Zero(), 0.6);
+    const Overlap full = intersect(a, b);
+    if (full.empty()) continue;
+    Plane cut;
+    cut.normal = Vec3(u(rng), u(rng), u(rng)).normalized();
+    cut.offset = cut.normal.dot(full.centroid) + 0.2 * u(rng);  // through or near the overlap
+    for (const bool cut_a : {true, false}) {
+      const Overlap fast = intersect_cut(a, b, cut, cut_a);
+      const ConvexPolyhedron blunted = clip(cut_a ? a : b, cut);
+      const Overlap ref = blunted.empty() ? Overlap{} : cut_a ? intersect(blunted, b) : intersect(a, blunted);
+      INFO("trial " << trial << (cut_a ? ", A cut" : ", B cut"));
+      REQUIRE(finite(fast));
+      const double scale = std::cbrt(full.volume);  // a length of the overlap
+      CHECK(std::abs(fast.volume - ref.volume) <= 1e-10 * full.volume);
+      CHECK(std::abs(fast.area - ref.area) <= 1e-10 * scale * scale);
+      CHECK((fast.area_vector_a - ref.area_vector_a).norm() <= 1e-10 * scale * scale);
+      INFO("volumes " << fast.volume << " " << ref.volume << " of " << full.volume << "; centroid gap " << (fast.centroid - ref.centroid).norm() << " scale " << scale);
+      // Centroids come from moments about points on the bodies: their
+      // rounding is relative to the bodies' size (about 1 m here), not the
+      // overlap's, which may be a millimetre sliver.
+      if (ref.volume > 1e-6 * full.volume) CHECK((fast.centroid - ref.centroid).norm() <= 1e-9);
+      ++compared;
+    }
+  }
+  CHECK(compared > 300);
+}
