@@ -24,6 +24,22 @@ Model pair_model(const Vec3& offset_b, BodyKind kind_a = BodyKind::dynamic) {
   return m;
 }
 
+// The largest body speed over 3 000 steps from s [m/s], infinite if the run
+// blows up: bounded when dt is stable, growing without bound when not.
+double peak_speed(const Model& m, State s) {
+  Workspace w;
+  double vmax = 0.0;
+  try {
+    for (int k = 0; k < 3000; ++k) {
+      step(m, s, w);
+      for (const Vec3& v : s.velocity) vmax = std::max(vmax, v.norm());
+    }
+  } catch (const NumericalError&) {
+    return INFINITY;
+  }
+  return vmax;
+}
+
 }  // namespace
 
 TEST_CASE("A rigid rotation of a bonded pair, also standing vertical, loads no beam", "[physics][beam]") {
@@ -75,24 +91,14 @@ TEST_CASE("Free spin: unit quaternion and kinetic energy kept", "[physics][integ
 }
 
 TEST_CASE("Stable time step: 0.9 x limit stays bounded, 1.2 x limit diverges", "[physics][timestep]") {
-  // A single beam between two free bodies: the element estimate is exact.
+  // A single beam between two free bodies: the lattice estimate is exact.
   auto peak = [](double factor) -> double {
     Model m = pair_model(Vec3(0.045, 0, 0));
     m.dt = factor * stable_time_step(m);
     State s = initial_state(m);
     s.velocity[1] = Vec3(1e-3, 2e-3, -1e-3);
     s.angular_velocity[1] = Vec3(0.1, -0.2, 0.3);
-    Workspace w;
-    double vmax = 0.0;
-    try {
-      for (int k = 0; k < 3000; ++k) {
-        step(m, s, w);
-        vmax = std::max(vmax, s.velocity[1].norm());
-      }
-    } catch (const NumericalError&) {
-      return INFINITY;
-    }
-    return vmax;
+    return peak_speed(m, s);
   };
   CHECK(peak(0.9) < 0.01);
   CHECK(peak(1.2) > 1.0);
@@ -123,17 +129,7 @@ TEST_CASE("Stable time step of a floating CVT sheet: tight, 0.9 x stays bounded,
       s.velocity[i] = 1e-3 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1.0));
       s.angular_velocity[i] = 0.1 * Vec3(std::cos(0.9 * i), std::sin(1.7 * i), std::cos(3.1 * i));
     }
-    Workspace w;
-    double vmax = 0.0;
-    try {
-      for (int k = 0; k < 3000; ++k) {
-        step(m, s, w);
-        for (const Vec3& v : s.velocity) vmax = std::max(vmax, v.norm());
-      }
-    } catch (const NumericalError&) {
-      return INFINITY;
-    }
-    return vmax;
+    return peak_speed(m, s);
   };
   CHECK(peak(0.9) < 0.01);
   CHECK(peak(1.15) > 1.0);
