@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(ICE_BINARY_DIR) / "test_scratch" / "mesh";
+  // One folder per process: ctest runs these test cases in parallel.
+  const fs::path d = fs::path(ICE_BINARY_DIR) / "test_scratch" / ("mesh_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d / name;
 }
