@@ -140,6 +140,7 @@ struct ContactWorkspace {
                                              // candidates read this, not the large slots); 1 = maybe
   std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
   std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
+  std::vector<BoundingSphere> world_sphere;  // per body, bounding_sphere(world[i]), kept with it
   std::vector<std::uint8_t> in_candidate;    // per body
   bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
   // Counters (diagnostics and benchmarks).

@@ -98,6 +98,10 @@ struct Overlap {
   bool empty() const { return volume <= 0.0; }
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
+// The same with the bodies' bounding spheres given (bounding_sphere(a),
+// bounding_sphere(b); a caller that has them saves their cost).
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
+                  const BoundingSphere& sb);
 
 // The overlap of A cut by the half-space `cut` (cut_a true) and B, or of A
 // and B cut (cut_a false): intersect(clip(a, cut), b) (resp. intersect(a,
@@ -106,6 +110,8 @@ Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 // blunted by a cut). No heap allocation within the fast path's limits (the
 // cut counts as one more plane of its body).
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a);
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                      const BoundingSphere& sa, const BoundingSphere& sb);
 
 namespace detail {
 // intersect() forced through its general (heap) path; for tests that check

@@ -200,9 +200,13 @@ void rebuild(const Model& m, const State& s, ContactWorkspace& cw) {
   cw.in_candidate.assign(n, 0);
   for (const auto& c : cw.candidates) cw.in_candidate[c.a] = cw.in_candidate[c.b] = 1;
   cw.world.resize(n);
+  cw.world_sphere.resize(n);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i)
-    if (cw.in_candidate[i]) update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+    if (cw.in_candidate[i]) {
+      update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+      cw.world_sphere[i] = bounding_sphere(cw.world[i]);
+    }
 
   cw.rebuild_position = s.position;
   cw.rebuild_orientation = s.orientation;

@@ -49,20 +49,6 @@ Rule parallel_rule(const Plane& pa, const Plane& pb) {
   return c > 0.0 ? Rule::same : Rule::opposite;
 }
 
-// True when all of q's vertices lie on or outside one of p's planes.
-bool separated_by_planes(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
-  for (const Plane& pl : p.planes) {
-    bool all_out = true;
-    for (const Vec3& v : q.vertices)
-      if (pl.signed_distance(v) < 0.0) {
-        all_out = false;
-        break;
-      }
-    if (all_out) return true;
-  }
-  return false;
-}
-
 struct Accumulator {
   Vec3 o;  // reference point of the divergence sums, near the overlap
   detail::PolygonScratch scratch;
@@ -85,35 +71,42 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
   const auto& loop = p.faces[f];
   const int n = static_cast<int>(loop.size());
   const int nq = static_cast<int>(q.planes.size());
-  Vec3* poly = acc.scratch.points(0, n);
-  for (int k = 0; k < n; ++k) poly[k] = p.vertices[loop[k]];
-  int m = n, which = 0;
-  if (pre) {
+  const Vec3* poly;
+  int m = n, which = 0, c = 0;
+  if (pre || ncut > 0) {
+    // The first cut (p's own, or q's first) reads the body's vertices and
+    // the precomputed distances; the masks guarantee it really cuts, so the
+    // shortcuts below are not needed for it.
     double* d = acc.scratch.distances(n);
-    for (int k = 0; k < n; ++k) d[k] = pre[loop[k]];
-    Vec3* out = acc.scratch.points(1, 2 * n);
-    m = detail::clip_polygon(poly, d, n, out);
+    if (pre) {
+      for (int k = 0; k < n; ++k) d[k] = pre[loop[k]];
+    } else {
+      for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
+      next_cut();
+      c = 1;
+    }
+    Vec3* out = acc.scratch.points(0, 2 * n);
+    m = detail::clip_polygon_indexed(p.vertices.data(), loop.data(), d, n, out);
     poly = out;
-    which = 1;
+  } else {
+    Vec3* copy = acc.scratch.points(0, n);
+    for (int k = 0; k < n; ++k) copy[k] = p.vertices[loop[k]];
+    poly = copy;
   }
-  for (int c = 0; c < ncut && m >= 3; ++c) {
+  for (; c < ncut && m >= 3; ++c) {
     const int j = next_cut();
     const Plane& pl = j < nq ? q.planes[j] : *q_cut;
     double* d = acc.scratch.distances(m);
-    if (c == 0 && !pre) {
-      for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
-    } else {
-      for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
-    }
+    for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
     // (the shortcuts give what clip_polygon would: all kept, or none)
     double dmin = d[0], dmax = d[0];
     for (int k = 1; k < m; ++k) dmin = std::min(dmin, d[k]), dmax = std::max(dmax, d[k]);
     if (dmax <= 0.0) continue;  // earlier cuts removed all this plane would
     if (dmin > 0.0) return;
-    Vec3* out = acc.scratch.points(1 - which, 2 * m);
+    which = 1 - which;
+    Vec3* out = acc.scratch.points(which, 2 * m);
     m = detail::clip_polygon(poly, d, m, out);
     poly = out;
-    which = 1 - which;
   }
   if (m < 3) return;
   const Plane& own = p.planes[f];
@@ -251,6 +244,14 @@ void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane*
   }
 }
 
+// True when all of p's vertices lie on or outside one of q's planes (its
+// cut plane included): the overlap is empty.
+bool separated(const SideMasks& s, size_t np) {
+  uint64_t all = ~uint64_t{0};
+  for (size_t v = 0; v < np && all; ++v) all &= s.nonneg[v];
+  return all != 0;
+}
+
 void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const ConvexPolyhedron& q, const BodyCut& q_cut,
                      const SideMasks& s, bool p_is_a, Accumulator& acc) {
   const int nf = static_cast<int>(p.faces.size());
@@ -291,6 +292,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
   SideMasks ma, mb;  // a against b's planes, b against a's planes
   classify(a, b, cut_b.plane, eps, ma);
   classify(b, a, cut_a.plane, eps, mb);
+  if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return {};
   // Coplanar pairs: face i of A near plane j of B, or face j of B near plane i of A.
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
   const auto plane_a = [&](int i) -> const Plane& { return i < nfa ? a.planes[i] : *cut_a.plane; };
@@ -338,6 +340,13 @@ std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhe
   return d;
 }
 
+// The same test on a distance table of p's vertices (np) to q's planes (nq).
+bool separated(const std::vector<double>& d, size_t np, size_t nq) {
+  for (size_t j = 0; j < nq; ++j)
+    if (std::all_of(d.begin() + j * np, d.begin() + (j + 1) * np, [](double x) { return x >= 0.0; })) return true;
+  return false;
+}
+
 bool face_near(const std::vector<int>& loop, const double* row, double eps) {
   for (int v : loop)
     if (!(std::abs(row[v]) <= eps)) return false;
@@ -379,6 +388,7 @@ void add_faces_general(const ConvexPolyhedron& p, const ConvexPolyhedron& q, con
 Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o) {
   const std::vector<double> d_ab = distance_table(a, b), d_ba = distance_table(b, a);
   const size_t nva = a.vertices.size(), nvb = b.vertices.size();
+  if (separated(d_ab, nva, b.planes.size()) || separated(d_ba, nvb, a.planes.size())) return {};
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
   std::vector<char> same(static_cast<size_t>(nfa) * nfb, 0);
   for (int i = 0; i < nfa; ++i)
@@ -402,33 +412,47 @@ bool small_enough(const ConvexPolyhedron& p, const ConvexPolyhedron& q, size_t e
          p.vertices.size() * (q.planes.size() + extra) <= kMaxEntries;
 }
 
-// The cheap rejections shared by intersect and intersect_cut (false: A n B
+// The cheap rejection shared by intersect and intersect_cut (false: A n B
 // is certainly empty), then the coplanar tolerance and the reference point.
-bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double& eps, Vec3& o) {
+// (The face-plane separation test follows in either path, on the distances
+// it computes anyway.)
+bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
+             const BoundingSphere& sb, double& eps, Vec3& o) {
   if (a.vertices.empty() || b.vertices.empty() || a.faces.empty() || b.faces.empty()) return false;
-  const BoundingSphere sa = bounding_sphere(a), sb = bounding_sphere(b);
   const double reach = sa.radius + sb.radius;
   if ((sa.center - sb.center).squaredNorm() > reach * reach) return false;
-  if (separated_by_planes(a, b) || separated_by_planes(b, a)) return false;
   const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
   eps = kCoplanar * scale;
   o = 0.5 * (sa.center + sb.center);
   return true;
 }
 
-Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, bool allow_small) {
+Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
+                           const BoundingSphere& sb, bool allow_small) {
   double eps;
   Vec3 o;
-  if (!prepare(a, b, eps, o)) return {};
+  if (!prepare(a, b, sa, sb, eps, o)) return {};
   if (allow_small && small_enough(a, b) && small_enough(b, a)) return intersect_small(a, b, eps, o);
   return intersect_general(a, b, eps, o);
 }
 
 }  // namespace
 
-Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) { return intersect_dispatch(a, b, true); }
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
+  return intersect(a, b, bounding_sphere(a), bounding_sphere(b));
+}
+
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
+                  const BoundingSphere& sb) {
+  return intersect_dispatch(a, b, sa, sb, true);
+}
 
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a) {
+  return intersect_cut(a, b, cut, cut_a, bounding_sphere(a), bounding_sphere(b));
+}
+
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                      const BoundingSphere& sa, const BoundingSphere& sb) {
   const ConvexPolyhedron& p = cut_a ? a : b;
   const ConvexPolyhedron& q = cut_a ? b : a;
   const size_t nv = p.vertices.size();
@@ -437,11 +461,11 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
     return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
   double d[kMaxFaces];  // distances to the cut, snapped as clip does
   const detail::CutSides sides = detail::cut_distances(p, cut, d);
-  if (!sides.any_out) return intersect(a, b);  // the cut removes nothing
+  if (!sides.any_out) return intersect(a, b, sa, sb);  // the cut removes nothing
   if (!sides.any_in) return {};                // nothing is left
   double eps;
   Vec3 o;
-  if (!prepare(a, b, eps, o)) return {};  // A n B empty, so is the cut one
+  if (!prepare(a, b, sa, sb, eps, o)) return {};  // A n B empty, so is the cut one
   BodyCut c{&cut, d};
   // The reference point on the cut plane, so the cut face adds nothing to
   // the sums. Better: at the corner where the cut meets two faces of the
@@ -479,7 +503,7 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 }
 
 Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
-  return intersect_dispatch(a, b, false);
+  return intersect_dispatch(a, b, bounding_sphere(a), bounding_sphere(b), false);
 }
 
 }  // namespace ice

@@ -56,23 +56,35 @@ inline CutSides cut_distances(const ConvexPolyhedron& p, const Plane& h, double*
   return s;
 }
 
-// Keeps the part of the convex polygon in[0..n) with d <= 0 (d the signed
+// Keeps the part of the convex polygon at(0..n) with d <= 0 (d the signed
 // distances of the vertices). Vertices with d == 0 are kept, crossing points
 // are made only for strict sign changes, so t lies in (0, 1) and no NaN can
 // arise. out must hold 2n points (n + 1 suffice for a truly convex polygon;
 // 2n covers rounding noise). Returns the number of output vertices.
-inline int clip_polygon(const Vec3* in, const double* d, int n, Vec3* out) {
+template <class At>
+inline int clip_polygon_at(At at, const double* d, int n, Vec3* out) {
   int m = 0;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1 == n) ? 0 : i + 1;
     const double di = d[i], dj = d[j];
-    if (di <= 0.0) out[m++] = in[i];
+    const Vec3& vi = at(i);
+    if (di <= 0.0) out[m++] = vi;
     if ((di < 0.0 && dj > 0.0) || (di > 0.0 && dj < 0.0)) {
       const double t = di / (di - dj);
-      out[m++] = in[i] + t * (in[j] - in[i]);
+      out[m++] = vi + t * (at(j) - vi);
     }
   }
   return m;
+}
+
+// The polygon in[0..n).
+inline int clip_polygon(const Vec3* in, const double* d, int n, Vec3* out) {
+  return clip_polygon_at([in](int i) -> const Vec3& { return in[i]; }, d, n, out);
+}
+
+// The face verts[loop[0..n)] of a body, read in place instead of copied.
+inline int clip_polygon_indexed(const Vec3* verts, const int* loop, const double* d, int n, Vec3* out) {
+  return clip_polygon_at([verts, loop](int i) -> const Vec3& { return verts[loop[i]]; }, d, n, out);
 }
 
 // Area and area-weighted first moment (relative to o) of a planar polygon

@@ -234,8 +234,10 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   // World shapes of the moving bodies that appear in a candidate.
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i)
-    if (cw.in_candidate[i] && m.kind[i] != BodyKind::fixed)
+    if (cw.in_candidate[i] && m.kind[i] != BodyKind::fixed) {
       update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+      cw.world_sphere[i] = bounding_sphere(cw.world[i]);
+    }
 
   // History of each candidate (both lists sorted by (a, b)).
   auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
@@ -283,6 +285,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
     const ConvexPolyhedron& wa = cw.world[a];
     const ConvexPolyhedron& wb = cw.world[b];
+    const BoundingSphere &sa = cw.world_sphere[a], &sb = cw.world_sphere[b];
     if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
       ++plane_rejects;
       reject(k);
@@ -316,9 +319,9 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       Plane cut;
       cut.normal = R * h.cut_normal;
       cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
-      o = intersect_cut(wa, wb, cut, cb == a);
+      o = intersect_cut(wa, wb, cut, cb == a, sa, sb);
       if (o.empty() || !(o.area > 0.0)) {
-        const Overlap full = intersect(wa, wb);
+        const Overlap full = intersect(wa, wb, sa, sb);
         if (full.empty() || !(full.area > 0.0)) {
           reject(k);
           continue;  // apart: the cut is forgotten
@@ -327,7 +330,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
         apart = true;
       }
     } else {
-      o = intersect(wa, wb);
+      o = intersect(wa, wb, sa, sb);
       if (o.empty() || !(o.area > 0.0)) {
         reject(k);
         continue;
