@@ -115,6 +115,20 @@ struct Structure {
   double width = 0.0;                // for line loads F / width [m]
 };
 
+// A body that is a right prism in ConvexPolyhedron::prism's layout
+// (bottom cap vertices 0..n-1, the top cap's n..2n-1 each one height along
+// the axis above, side face 2+k from vertex k to k+1): what the water stage
+// needs for its closed form (docs/theory.md, "Water"). sides = 0: not such
+// a prism, the water stage clips the body.
+struct PrismShape {
+  int sides = 0;
+  Vec3 axis = Vec3::UnitZ();          // unit, body frame: the top cap's normal
+  double height = 0.0;                // [m]
+  double base_area = 0.0;             // of a cap [m^2]
+  Vec3 base_centroid = Vec3::Zero();  // of the bottom cap, body frame [m]
+  Mat3 base_second_moment = Mat3::Zero();  // integral of (x - c)(x - c)^T over the bottom cap [m^4]
+};
+
 struct Model {
   // Bodies (structure of arrays; index = body id).
   std::vector<ConvexPolyhedron> shape;   // body frame, centroid at origin
@@ -155,6 +169,7 @@ struct Model {
   std::vector<std::int32_t> vertex_start;
   std::vector<Vec3> vertex;
   std::vector<std::int32_t> face_loop_start, face_loop;
+  std::vector<PrismShape> prism;             // per body
   int driven_count = 0;                      // number of driven bodies
   double initial_buoyancy_potential = 0.0;   // [J], so ledger potentials start at 0
   FailureCriterion failure_criterion = nullptr;  // nullptr: mixed_mode_failure

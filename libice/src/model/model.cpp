@@ -11,6 +11,62 @@
 
 namespace ice {
 
+namespace {
+
+// The prism data of p, or sides = 0 when p is not a right prism in
+// ConvexPolyhedron::prism's layout (checked to 1e-12 of its size).
+PrismShape prism_shape_of(const ConvexPolyhedron& p) {
+  PrismShape r;
+  const int nv = static_cast<int>(p.vertices.size()), n = nv / 2;
+  if (n < 3 || nv != 2 * n || p.faces.size() != static_cast<std::size_t>(n + 2) || p.planes.size() != p.faces.size())
+    return r;
+  for (int k = 0; k < n; ++k) {
+    const int k1 = (k + 1) % n;
+    if (p.faces[0].size() != static_cast<std::size_t>(n) || p.faces[0][k] != n - 1 - k || p.faces[1][k] != n + k ||
+        p.faces[2 + k] != std::vector<int>{k, k1, n + k1, n + k})
+      return r;
+  }
+  const Vec3 e = p.planes[1].normal;
+  double scale = 0.0;
+  for (const Vec3& v : p.vertices) scale = std::max(scale, v.norm());
+  const double tol = 1e-12 * scale;
+  const double H = (p.vertices[n] - p.vertices[0]).dot(e);
+  if (!(H > tol) || (p.planes[0].normal + e).norm() > 1e-12) return r;
+  for (int k = 0; k < n; ++k) {
+    if ((p.vertices[n + k] - p.vertices[k] - H * e).norm() > tol) return r;
+    if (std::abs(p.planes[2 + k].normal.dot(e)) > 1e-12) return r;
+  }
+  // Bottom cap: area, centroid and second moment by a fan of triangles
+  // (for a triangle, integral x x^T dA = A/12 (sum p_i p_i^T + s s^T), s the
+  // sum of its corners).
+  double area = 0.0;
+  Vec3 first = Vec3::Zero();
+  const Vec3& o = p.vertices[0];
+  for (int k = 1; k + 1 < n; ++k) {
+    const double a = 0.5 * (p.vertices[k] - o).cross(p.vertices[k + 1] - o).dot(e);
+    area += a;
+    first += a * (o + p.vertices[k] + p.vertices[k + 1]) / 3.0;
+  }
+  if (!(area > 0.0)) return r;
+  const Vec3 c = first / area;
+  Mat3 J = Mat3::Zero();
+  for (int k = 1; k + 1 < n; ++k) {
+    const Vec3 q0 = o - c, q1 = p.vertices[k] - c, q2 = p.vertices[k + 1] - c;
+    const double a = 0.5 * (q1 - q0).cross(q2 - q0).dot(e);
+    const Vec3 s = q0 + q1 + q2;
+    J += (a / 12.0) * (q0 * q0.transpose() + q1 * q1.transpose() + q2 * q2.transpose() + s * s.transpose());
+  }
+  r.sides = n;
+  r.axis = e;
+  r.height = H;
+  r.base_area = area;
+  r.base_centroid = c;
+  r.base_second_moment = J;
+  return r;
+}
+
+}  // namespace
+
 int add_body(Model& m, const ConvexPolyhedron& world_shape, double density, BodyKind kind, BodyRole role) {
   if (world_shape.vertices.empty()) throw Error("add_body: empty shape");
   if (!(density > 0.0) && kind != BodyKind::fixed) throw Error("add_body: density must be > 0, got " + std::to_string(density));
@@ -146,6 +202,8 @@ void finalize(Model& m) {
     }
     m.face_start[i + 1] = static_cast<int>(m.face_area.size());
   }
+  m.prism.resize(n);
+  for (int i = 0; i < n; ++i) m.prism[i] = prism_shape_of(m.shape[i]);
 
   // Beam moduli, optionally calibrated (docs/theory.md, "Beams").
   const double E0 = mat.youngs_modulus;

@@ -21,6 +21,46 @@ struct Submerged {
 inline constexpr int max_waterline_face_vertices = 64;
 inline constexpr int max_waterline_body_vertices = 256;
 
+// The closed form for a right prism (Model::prism) whose side edges all
+// cross the water plane, bottom cap wet and top cap dry (the floating ice
+// element's usual state); false (nothing done) otherwise. With s(y) the
+// wet length of the side line through point y of the bottom cap, linear in
+// y: V = A s(c), and the moment is the integral of y s + e s^2/2 over the
+// cap, which needs only the cap's area A, centroid c and second moment J.
+// Each side face's wet part is a trapezoid.
+template <class FaceFn>
+inline bool submerged_prism(const Model& m, int body, const Vec3& up, double offset, const double* dist, FaceFn&& face,
+                            Submerged& s) {
+  const PrismShape& pr = m.prism[body];
+  const int n = pr.sides;
+  if (n == 0) return false;
+  const double ue = up.dot(pr.axis);  // cosine of the tilt
+  if (!(ue > 0.0)) return false;
+  const double rise = pr.height * ue;  // the top vertex is this much higher than its bottom vertex
+  for (int k = 0; k < n; ++k)
+    if (!(dist[k] < 0.0 && dist[k] + rise > 0.0)) return false;
+  const Vec3& e = pr.axis;
+  const double A = pr.base_area;
+  const Vec3& c = pr.base_centroid;
+  const double sc = (offset - up.dot(c)) / ue;  // wet length at the centroid
+  const Vec3 g = -up / ue;                      // its gradient over the cap
+  const Vec3 Jg = pr.base_second_moment * g;
+  s.volume = A * sc;
+  s.centroid = (A * sc * c + Jg + (0.5 * (A * sc * sc + g.dot(Jg))) * e) / s.volume;
+  const int f0 = m.face_start[body];
+  face(0, m.face_area[f0], m.face_centroid[f0]);  // the bottom cap, all wet
+  const Vec3* vert = m.vertex.data() + m.vertex_start[body];
+  for (int k = 0; k < n; ++k) {
+    const int k1 = k + 1 == n ? 0 : k + 1;
+    const double s0 = -dist[k] / ue, s1 = -dist[k1] / ue, sum = s0 + s1;
+    const Vec3 d = vert[k1] - vert[k];
+    const double area = 0.5 * d.norm() * sum;
+    const Vec3 centroid = vert[k] + ((s0 + 2.0 * s1) / (3.0 * sum)) * d + ((s0 * s0 + s0 * s1 + s1 * s1) / (3.0 * sum)) * e;
+    face(2 + k, area, centroid);
+  }
+  return true;
+}
+
 // face(f, area, centroid) is called for every face with a submerged part
 // (body frame), unless the body is wholly submerged (then the caller uses
 // Model::face_area / face_centroid).
@@ -48,6 +88,7 @@ inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const V
     any_wet |= dist[k] < 0.0;
   }
   if (!any_wet) return s;
+  if (submerged_prism(m, body, up, offset, dist, face, s)) return s;
   double volume = 0.0;
   Vec3 moment = Vec3::Zero();
   Vec3 poly[2 * max_waterline_face_vertices];
