@@ -18,7 +18,7 @@ void Workspace::resize(const Model& m) {
   const std::size_t n = m.body_count(), nb = m.beam_count();
   force.assign(n, Vec3::Zero());
   torque.assign(n, Vec3::Zero());
-  beam_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  beam_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   beam_damping_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   beam_energy.assign(nb, 0.0);
   beam_fracture.assign(nb, 0.0);

@@ -23,7 +23,7 @@ const char* stage_name(int stage);
 // in a fixed order, so results are identical for any thread count.
 struct Workspace {
   std::vector<Vec3> force, torque;            // gathered per body [N], [N m]
-  std::vector<std::array<Vec3, 4>> beam_slot; // per beam: force/torque on a, force/torque on b
+  std::vector<std::array<Vec3, 3>> beam_slot; // per beam: force on b (a gets its negative), torque on a, torque on b
   std::array<double, stage_count> stage_seconds{};  // wall time per stage (accumulated)
   bool profile = false;                       // time the stages
   ContactWorkspace contact;                   // broad phase, pair slots (src/collide, physics/contact.cpp)

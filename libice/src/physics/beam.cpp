@@ -29,7 +29,7 @@ void beam_forces(const Model& m, State& s, Workspace& w) {
     g.g_b = ge.g_b + gd.g_b;
     const BeamBodyForces f = beam_body_forces(d, g);
     const BeamBodyForces fd = beam_body_forces(d, gd);
-    w.beam_slot[k] = {-f.force_b, f.torque_a, f.force_b, f.torque_b};
+    w.beam_slot[k] = {f.force_b, f.torque_a, f.torque_b};
     w.beam_damping_slot[k] = {fd.force_b, fd.torque_a, fd.torque_b};
     const double energy = 0.5 * (ge.N * d.u + ge.g_a.dot(d.theta_a) + ge.g_b.dot(d.theta_b));
     w.beam_energy[k] = energy;

@@ -41,7 +41,7 @@ void check_finite(const Model& m, const State& s, const Workspace& w) {
     for (int e = m.body_beam_start[bad]; e < m.body_beam_start[bad + 1]; ++e) {
       const int k = m.body_beams[e];
       const auto& slot = w.beam_slot[k];
-      if (!finite(slot[0]) || !finite(slot[1]) || !finite(slot[2]) || !finite(slot[3])) {
+      if (!finite(slot[0]) || !finite(slot[1]) || !finite(slot[2])) {
         msg << "; beam " << k << " (bodies " << m.beams[k].a << "-" << m.beams[k].b << ") has a non-finite force";
         break;
       }

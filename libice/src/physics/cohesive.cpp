@@ -22,7 +22,7 @@ void cohesive_links(const Model& m, State& s, Workspace& w) {
   for (int k = 0; k < nb; ++k) {
     if (s.bond[k] == BondState::intact) continue;
     if (s.bond[k] == BondState::broken) {
-      w.beam_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      w.beam_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
       w.beam_damping_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
       w.beam_energy[k] = 0.0;
       w.beam_fracture[k] = 0.0;
@@ -44,7 +44,7 @@ void cohesive_links(const Model& m, State& s, Workspace& w) {
       s.bond[k] = BondState::broken;
       s.damage[k] = 1.0;
       w.beam_fracture[k] = (1.0 - D_old) * U0;
-      w.beam_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      w.beam_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
       w.beam_damping_slot[k] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
       w.beam_energy[k] = 0.0;
       continue;
@@ -63,7 +63,7 @@ void cohesive_links(const Model& m, State& s, Workspace& w) {
     g.g_b = keep * ge.g_b + gd.g_b;
     const BeamBodyForces f = beam_body_forces(d, g);
     const BeamBodyForces fd = beam_body_forces(d, gd);
-    w.beam_slot[k] = {-f.force_b, f.torque_a, f.force_b, f.torque_b};
+    w.beam_slot[k] = {f.force_b, f.torque_a, f.torque_b};
     w.beam_damping_slot[k] = {fd.force_b, fd.torque_a, fd.torque_b};
     w.beam_energy[k] = keep * U0;
   }

@@ -18,9 +18,9 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
       const int k = m.body_beams[e];
       const auto& slot = w.beam_slot[k];
       if (m.beam_ends[k][0] == i) {
-        f += slot[0], t += slot[1];
+        f -= slot[0], t += slot[1];
       } else {
-        f += slot[2], t += slot[3];
+        f += slot[0], t += slot[2];
       }
     }
     w.force[i] = f;

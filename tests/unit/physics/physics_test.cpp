@@ -67,7 +67,7 @@ TEST_CASE("A twisted beam carries the torsion moment GJ/L x twist, small and lar
     Workspace w;
     s.orientation[1] = Quat(Eigen::AngleAxisd(twist, Vec3::UnitX()));
     step(m, s, w);
-    const Vec3 torque_b = w.beam_slot[0][3];
+    const Vec3 torque_b = w.beam_slot[0][2];
     INFO("twist " << twist << " rad");
     CHECK(std::abs(torque_b.x()) == Approx(m.beam_coef[0].torsion * twist).epsilon(1e-13));
     CHECK(torque_b.x() * twist < 0.0);  // it resists the twist
