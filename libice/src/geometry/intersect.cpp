@@ -97,10 +97,12 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
     const int j = next_cut();
     const Plane& pl = j < nq ? q.planes[j] : *q_cut;
     double* d = acc.scratch.distances(m);
-    for (int k = 0; k < m; ++k) d[k] = pl.signed_distance(poly[k]);
+    double dmin = INFINITY, dmax = -INFINITY;
+    for (int k = 0; k < m; ++k) {
+      d[k] = pl.signed_distance(poly[k]);
+      dmin = std::min(dmin, d[k]), dmax = std::max(dmax, d[k]);
+    }
     // (the shortcuts give what clip_polygon would: all kept, or none)
-    double dmin = d[0], dmax = d[0];
-    for (int k = 1; k < m; ++k) dmin = std::min(dmin, d[k]), dmax = std::max(dmax, d[k]);
     if (dmax <= 0.0) continue;  // earlier cuts removed all this plane would
     if (dmin > 0.0) return;
     which = 1 - which;
@@ -174,47 +176,61 @@ struct PlaneColumns {
   }
 };
 
-// Signed distances of x to every plane into d[0..n), d holding c.lanes
-// values (the padding gets zeros). Not inlined: both intersection paths
-// call this one function, so their distances are the same bits.
-[[gnu::noinline]] void distances_to_planes(const PlaneColumns& c, const Vec3& x, double* d) {
-  const double px = x.x(), py = x.y(), pz = x.z();
-  if (c.lanes == kLanes) {
-    for (int j = 0; j < kLanes; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
-    return;
-  }
-  for (int j = 0; j < c.n; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
-}
+// Bits of the sign tests of plane distances (bit j for plane j): d > 0,
+// d >= 0, |d| <= eps.
+struct SignBits {
+  uint64_t out = 0, nonneg = 0, near = 0;
+};
 
-// Bits of the sign tests of d[0..n) (n <= 64): d > 0, d >= 0, |d| <= eps.
-inline void sign_bits(const double* d, int n, double eps, uint64_t& out, uint64_t& nonneg, uint64_t& near) {
-  out = nonneg = near = 0;
+// Bits of the sign tests of d[0..n) (n <= 64).
+inline SignBits sign_bits(const double* d, int n, double eps) {
+  SignBits b;
   int j = 0;
-#if defined(__AVX512F__)
-  if (n <= kLanes) {  // d holds kLanes values (distances_to_planes)
-    const __m512d x = _mm512_loadu_pd(d), zero = _mm512_setzero_pd(), e = _mm512_set1_pd(eps);
-    const unsigned keep = (1u << n) - 1;
-    out = _mm512_cmp_pd_mask(x, zero, _CMP_GT_OQ) & keep;
-    nonneg = _mm512_cmp_pd_mask(x, zero, _CMP_GE_OQ) & keep;
-    near = _mm512_cmp_pd_mask(_mm512_abs_pd(x), e, _CMP_LE_OQ) & keep;
-    return;
-  }
-#endif
 #if defined(__AVX2__)
   const __m256d zero = _mm256_setzero_pd(), e = _mm256_set1_pd(eps);
   const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
   for (; j + 4 <= n; j += 4) {
     const __m256d x = _mm256_loadu_pd(d + j);
-    out |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GT_OQ))) << j;
-    nonneg |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GE_OQ))) << j;
-    near |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(x, abs_mask), e, _CMP_LE_OQ))) << j;
+    b.out |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GT_OQ))) << j;
+    b.nonneg |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(x, zero, _CMP_GE_OQ))) << j;
+    b.near |= uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(x, abs_mask), e, _CMP_LE_OQ))) << j;
   }
 #endif
   for (; j < n; ++j) {
-    out |= uint64_t{d[j] > 0.0} << j;
-    nonneg |= uint64_t{d[j] >= 0.0} << j;
-    near |= uint64_t{std::abs(d[j]) <= eps} << j;
+    b.out |= uint64_t{d[j] > 0.0} << j;
+    b.nonneg |= uint64_t{d[j] >= 0.0} << j;
+    b.near |= uint64_t{std::abs(d[j]) <= eps} << j;
   }
+  return b;
+}
+
+// Signed distances of x to every plane into d[0..n), d holding c.lanes
+// values (the padding gets zeros), and their sign bits. Not inlined: both
+// intersection paths call this one function, so their distances are the
+// same bits. With AVX-512 and at most kLanes planes the bits come from the
+// register the distances are in (reading back the stored distances as one
+// vector would stall on store forwarding).
+[[gnu::noinline]] SignBits distances_to_planes(const PlaneColumns& c, const Vec3& x, double eps, double* d) {
+  const double px = x.x(), py = x.y(), pz = x.z();
+#if defined(__AVX512F__)
+  if (c.lanes == kLanes) {
+    __m512d t = _mm512_mul_pd(_mm512_loadu_pd(c.nx), _mm512_set1_pd(px));
+    t = _mm512_fmadd_pd(_mm512_loadu_pd(c.ny), _mm512_set1_pd(py), t);
+    t = _mm512_fmadd_pd(_mm512_loadu_pd(c.nz), _mm512_set1_pd(pz), t);
+    t = _mm512_sub_pd(t, _mm512_loadu_pd(c.off));
+    _mm512_storeu_pd(d, t);
+    const __m512d zero = _mm512_setzero_pd();
+    const unsigned keep = (1u << c.n) - 1;
+    SignBits b;
+    b.out = _mm512_cmp_pd_mask(t, zero, _CMP_GT_OQ) & keep;
+    b.nonneg = _mm512_cmp_pd_mask(t, zero, _CMP_GE_OQ) & keep;
+    b.near = _mm512_cmp_pd_mask(_mm512_abs_pd(t), _mm512_set1_pd(eps), _CMP_LE_OQ) & keep;
+    return b;
+  }
+#endif
+  const int n = c.lanes == kLanes ? kLanes : c.n;
+  for (int j = 0; j < n; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
+  return sign_bits(d, c.n, eps);
 }
 
 void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane* q_cut, double eps, SideMasks& s) {
@@ -226,8 +242,8 @@ void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane*
   s.stride = static_cast<size_t>(nq);
   for (int v = 0; v < np; ++v) {
     double* dv = s.d + static_cast<size_t>(v) * nq;
-    distances_to_planes(cols, p.vertices[v], dv);
-    sign_bits(dv, nq, eps, s.out[v], s.nonneg[v], s.near[v]);
+    const SignBits bits = distances_to_planes(cols, p.vertices[v], eps, dv);
+    s.out[v] = bits.out, s.nonneg[v] = bits.nonneg, s.near[v] = bits.near;
   }
   const int nf = static_cast<int>(p.faces.size());
   for (int f = 0; f < nf; ++f) {
@@ -334,7 +350,7 @@ std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhe
   PlaneColumns cols;
   cols.set(q, buf.data());
   for (size_t v = 0; v < np; ++v) {
-    distances_to_planes(cols, p.vertices[v], dv.data());
+    distances_to_planes(cols, p.vertices[v], 0.0, dv.data());
     for (size_t j = 0; j < nq; ++j) d[j * np + v] = dv[j];
   }
   return d;
