@@ -261,7 +261,7 @@ void finalize(Model& m) {
   if (m.switches.water && m.water.enabled) {
     for (int i = 0; i < n; ++i) {
       if (m.kind[i] != BodyKind::dynamic) continue;
-      const Submerged sub = submerged_part(m, i, Mat3::Identity(), m.initial_position[i], [](int, double, const Vec3&) {});
+      const Submerged sub = submerged_part(m, i, Mat3::Identity(), m.initial_position[i], [](int, double, const Vec3&, const Vec3&) {});
       m.initial_buoyancy_potential += buoyancy_potential_of(m, sub, Mat3::Identity(), m.initial_position[i]);
     }
   }

@@ -22,24 +22,30 @@ inline constexpr int max_waterline_face_vertices = 64;
 inline constexpr int max_waterline_body_vertices = 256;
 
 // The closed form for a right prism (Model::prism) whose side edges all
-// cross the water plane, bottom cap wet and top cap dry (the floating ice
-// element's usual state); false (nothing done) otherwise. With s(y) the
-// wet length of the side line through point y of the bottom cap, linear in
-// y: V = A s(c), and the moment is the integral of y s + e s^2/2 over the
-// cap, which needs only the cap's area A, centroid c and second moment J.
-// Each side face's wet part is a trapezoid.
+// cross the water plane up . x = offset (body frame), bottom cap wet and
+// top cap dry (the floating ice element's usual state); false (nothing
+// done) otherwise. With s(y) the wet length of the side line through point
+// y of the bottom cap, linear in y: V = A s(c), and the moment is the
+// integral of y s + e s^2/2 over the cap, which needs only the cap's area
+// A, centroid c and second moment J. Each side face's wet part is a
+// trapezoid. Reads only the prism data and the bottom vertices (the water
+// stage is bound by memory traffic).
 template <class FaceFn>
-inline bool submerged_prism(const Model& m, int body, const Vec3& up, double offset, const double* dist, FaceFn&& face,
-                            Submerged& s) {
+inline bool submerged_prism(const Model& m, int body, const Vec3& up, double offset, FaceFn&& face, Submerged& s) {
   const PrismShape& pr = m.prism[body];
   const int n = pr.sides;
-  if (n == 0) return false;
-  const double ue = up.dot(pr.axis);  // cosine of the tilt
-  if (!(ue > 0.0)) return false;
-  const double rise = pr.height * ue;  // the top vertex is this much higher than its bottom vertex
-  for (int k = 0; k < n; ++k)
-    if (!(dist[k] < 0.0 && dist[k] + rise > 0.0)) return false;
+  if (n == 0 || 2 * n > max_waterline_body_vertices) return false;
   const Vec3& e = pr.axis;
+  const double ue = up.dot(e);  // cosine of the tilt
+  if (!(ue > 0.0)) return false;
+  const double rise = pr.height * ue;  // a top vertex is this much higher than its bottom vertex
+  const Vec3* bottom = m.vertex.data() + m.vertex_start[body];
+  double wet[max_waterline_body_vertices / 2];  // wet length of each side edge
+  for (int k = 0; k < n; ++k) {
+    const double height = up.dot(bottom[k]) - offset;  // of the bottom vertex over the water
+    if (!(height < 0.0 && height + rise > 0.0)) return false;
+    wet[k] = -height / ue;
+  }
   const double A = pr.base_area;
   const Vec3& c = pr.base_centroid;
   const double sc = (offset - up.dot(c)) / ue;  // wet length at the centroid
@@ -47,21 +53,20 @@ inline bool submerged_prism(const Model& m, int body, const Vec3& up, double off
   const Vec3 Jg = pr.base_second_moment * g;
   s.volume = A * sc;
   s.centroid = (A * sc * c + Jg + (0.5 * (A * sc * sc + g.dot(Jg))) * e) / s.volume;
-  const int f0 = m.face_start[body];
-  face(0, m.face_area[f0], m.face_centroid[f0]);  // the bottom cap, all wet
-  const Vec3* vert = m.vertex.data() + m.vertex_start[body];
+  face(0, A, c, Vec3(-e));  // the bottom cap, all wet
   for (int k = 0; k < n; ++k) {
     const int k1 = k + 1 == n ? 0 : k + 1;
-    const double s0 = -dist[k] / ue, s1 = -dist[k1] / ue, sum = s0 + s1;
-    const Vec3 d = vert[k1] - vert[k];
-    const double area = 0.5 * d.norm() * sum;
-    const Vec3 centroid = vert[k] + ((s0 + 2.0 * s1) / (3.0 * sum)) * d + ((s0 * s0 + s0 * s1 + s1 * s1) / (3.0 * sum)) * e;
-    face(2 + k, area, centroid);
+    const double s0 = wet[k], s1 = wet[k1], sum = s0 + s1;
+    const Vec3 d = bottom[k1] - bottom[k];
+    const double width = d.norm();
+    const Vec3 centroid =
+        bottom[k] + ((s0 + 2.0 * s1) / (3.0 * sum)) * d + ((s0 * s0 + s0 * s1 + s1 * s1) / (3.0 * sum)) * e;
+    face(2 + k, 0.5 * width * sum, centroid, Vec3(d.cross(e) / width));
   }
   return true;
 }
 
-// face(f, area, centroid) is called for every face with a submerged part
+// face(f, area, centroid, normal) is called for every face with a submerged part
 // (body frame), unless the body is wholly submerged (then the caller uses
 // Model::face_area / face_centroid).
 template <class FaceFn>
@@ -76,6 +81,7 @@ inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const V
   }
   if (offset <= -r) return s;
   const Vec3 up = R.row(2).transpose();
+  if (submerged_prism(m, body, up, offset, face, s)) return s;
   const Vec3 o = offset * up;  // reference point on the plane
   // Flat shape arrays (Model::vertex, face_loop): contiguous in body order.
   const int v0 = m.vertex_start[body], nvb = m.vertex_start[body + 1] - v0;
@@ -88,7 +94,6 @@ inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const V
     any_wet |= dist[k] < 0.0;
   }
   if (!any_wet) return s;
-  if (submerged_prism(m, body, up, offset, dist, face, s)) return s;
   double volume = 0.0;
   Vec3 moment = Vec3::Zero();
   Vec3 poly[2 * max_waterline_face_vertices];
@@ -135,7 +140,7 @@ inline Submerged submerged_part(const Model& m, int body, const Mat3& R, const V
     const double v = area * h0 / 3.0;
     volume += v;
     moment += (h0 / 3.0) * (area * o + area_moment);
-    if (area > 0.0) face(f, area, Vec3(area_moment / (3.0 * area)));
+    if (area > 0.0) face(f, area, Vec3(area_moment / (3.0 * area)), normal);
   }
   if (volume > 0.0) {
     s.volume = volume;

@@ -33,7 +33,7 @@ std::vector<double> supported_weight(const Model& m, const State& s) {
     double submerged = 0.0;
     if (water) {
       const Mat3 R = s.orientation[i].toRotationMatrix();
-      submerged = submerged_part(m, i, R, s.position[i], [](int, double, const Vec3&) {}).volume;
+      submerged = submerged_part(m, i, R, s.position[i], [](int, double, const Vec3&, const Vec3&) {}).volume;
     }
     const double net = m.gravity * (m.mass[i] - m.water.density * submerged);
     if (k < static_cast<int>(nstruct)) weight[k] += std::max(0.0, net);

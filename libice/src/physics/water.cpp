@@ -30,8 +30,7 @@ void water_forces(const Model& m, State& s, Workspace& w) {
       const int f0 = m.face_start[i];
       Vec3 dforce_b = Vec3::Zero(), dtorque_b = Vec3::Zero();
       // Drag of one face with submerged area A and centroid c (body frame).
-      auto face_drag = [&](int f, double A, const Vec3& c) {
-        const Vec3& nrm = m.face_normal[f0 + f];
+      auto face_drag = [&](int, double A, const Vec3& c, const Vec3& nrm) {
         const double vn = (vb + wb.cross(c)).dot(nrm);
         if (vn <= 0.0) return;
         const Vec3 fd = (-drag_factor * A * vn * vn) * nrm;
@@ -39,10 +38,10 @@ void water_forces(const Model& m, State& s, Workspace& w) {
         dtorque_b += c.cross(fd);
       };
       const Submerged sub = drag ? submerged_part(m, i, R, p, face_drag)
-                                 : submerged_part(m, i, R, p, [](int, double, const Vec3&) {});
+                                 : submerged_part(m, i, R, p, [](int, double, const Vec3&, const Vec3&) {});
       if (sub.volume > 0.0) {
         if (drag && sub.wholly)
-          for (int f = 0; f < m.face_start[i + 1] - f0; ++f) face_drag(f, m.face_area[f0 + f], m.face_centroid[f0 + f]);
+          for (int f = 0; f < m.face_start[i + 1] - f0; ++f) face_drag(f, m.face_area[f0 + f], m.face_centroid[f0 + f], m.face_normal[f0 + f]);
         dforce = R * dforce_b;
         dtorque = R * dtorque_b;
         const Vec3 arm = R * sub.centroid;
