@@ -5,8 +5,8 @@
 // forces: potentials at the positions before the update, kinetic energy and
 // the powers of all forces with the mean of the velocities before and after
 // the update. This makes the ledger consistent with the integrator to
-// O(dt^2) (no drift). Sums run serially in body and
-// beam order, the beams in fixed chunks (fixed for any thread count).
+// O(dt^2) (no drift). Body and beam sums run in fixed chunks (partial sums
+// in parallel, then the chunks in order), the same bits for any thread count.
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -21,23 +21,35 @@ void record_energy(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
   const double dt = m.dt;
   const bool water = m.switches.water && m.water.enabled;
-  double kinetic = 0.0, gravity = 0.0, buoyancy = 0.0, drag = 0.0, driven = 0.0, external = 0.0;
   const bool has_external = !s.external_force.empty(), has_external_torque = !s.external_torque.empty();
-  for (int i = 0; i < n; ++i) {
-    kinetic += w.kinetic[i];
-    if (m.kind[i] == BodyKind::dynamic) {
-      gravity += w.gravity_potential[i];
-      if (water) {
-        buoyancy += w.buoyancy_potential[i];
-        drag -= dt * (w.drag_force[i].dot(w.velocity_mid[i]) + w.drag_torque[i].dot(w.angular_velocity_mid[i]));
+  // Body sums in fixed chunks, like the beam sums below.
+  constexpr int body_chunk = 4096;
+  const int body_chunks = (n + body_chunk - 1) / body_chunk;
+  std::vector<std::array<double, 6>> body_part(body_chunks);
+#pragma omp parallel for schedule(static) if (body_chunks > 1)
+  for (int c = 0; c < body_chunks; ++c) {
+    double kinetic = 0.0, gravity = 0.0, buoyancy = 0.0, drag = 0.0, driven = 0.0, external = 0.0;
+    const int end = std::min(n, (c + 1) * body_chunk);
+    for (int i = c * body_chunk; i < end; ++i) {
+      kinetic += w.kinetic[i];
+      if (m.kind[i] == BodyKind::dynamic) {
+        gravity += w.gravity_potential[i];
+        if (water) {
+          buoyancy += w.buoyancy_potential[i];
+          drag -= dt * (w.drag_force[i].dot(w.velocity_mid[i]) + w.drag_torque[i].dot(w.angular_velocity_mid[i]));
+        }
+        if (has_external) external += dt * s.external_force[i].dot(w.velocity_mid[i]);
+        if (has_external_torque) external += dt * s.external_torque[i].dot(w.angular_velocity_mid[i]);
+      } else if (m.kind[i] == BodyKind::driven) {
+        // The boundary holds the body's velocity against the forces on it.
+        driven -= dt * w.force[i].dot(m.drive_velocity);
       }
-      if (has_external) external += dt * s.external_force[i].dot(w.velocity_mid[i]);
-      if (has_external_torque) external += dt * s.external_torque[i].dot(w.angular_velocity_mid[i]);
-    } else if (m.kind[i] == BodyKind::driven) {
-      // The boundary holds the body's velocity against the forces on it.
-      driven -= dt * w.force[i].dot(m.drive_velocity);
     }
+    body_part[c] = {kinetic, gravity, buoyancy, drag, driven, external};
   }
+  double kinetic = 0.0, gravity = 0.0, buoyancy = 0.0, drag = 0.0, driven = 0.0, external = 0.0;
+  for (const auto& p : body_part)
+    kinetic += p[0], gravity += p[1], buoyancy += p[2], drag += p[3], driven += p[4], external += p[5];
   e.kinetic = kinetic;
   e.gravity_potential = m.switches.gravity ? gravity : 0.0;
   e.buoyancy_potential = water ? buoyancy - m.initial_buoyancy_potential : 0.0;
