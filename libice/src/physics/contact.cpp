@@ -7,6 +7,7 @@
 // three only reject pairs that are certainly apart (by a margin), so the
 // forces depend on the State alone, never on the cache.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -231,14 +232,6 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   const int n = m.body_count();
   const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
 
-  // World shapes of the moving bodies that appear in a candidate.
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i)
-    if (cw.in_candidate[i] && m.kind[i] != BodyKind::fixed) {
-      update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
-      cw.world_sphere[i] = bounding_sphere(cw.world[i]);
-    }
-
   // History of each candidate (both lists sorted by (a, b)).
   auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
   if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) std::sort(s.contacts.begin(), s.contacts.end(), less);
@@ -266,23 +259,46 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     cw.slot_active[k] = 0;
   };
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : sphere_rejects, plane_rejects, clipped, touching)
+  // The candidates that can touch: not bonded by an intact beam, bounding
+  // spheres within reach. Only their bodies need world shapes (an intact
+  // sheet needs none: updating every shape would cost more than all else).
+  cw.live.resize(ncand);
+  cw.need_world.assign(n, 0);
+#pragma omp parallel for schedule(static) reduction(+ : sphere_rejects)
   for (std::int64_t k = 0; k < ncand; ++k) {
     const ContactCandidate& cd = cw.candidates[k];
-    ContactSlot& slot = cw.slot[k];
     const int a = cd.a, b = cd.b;
+    cw.live[k] = 0;
     if (cd.beam >= 0 && cd.beam < static_cast<int>(s.bond.size()) && s.bond[cd.beam] != BondState::broken) {
       reject(k);
       continue;
     }
     const double rsum = m.radius[a] + m.radius[b];
     const double margin = 1e-9 * std::max(1.0, rsum);
-    const Vec3 d = s.position[b] - s.position[a];
-    if (d.squaredNorm() > (rsum + margin) * (rsum + margin)) {
+    if ((s.position[b] - s.position[a]).squaredNorm() > (rsum + margin) * (rsum + margin)) {
       ++sphere_rejects;
       reject(k);
       continue;
     }
+    cw.live[k] = 1;
+    std::atomic_ref<std::uint8_t>(cw.need_world[a]).store(1, std::memory_order_relaxed);
+    std::atomic_ref<std::uint8_t>(cw.need_world[b]).store(1, std::memory_order_relaxed);
+  }
+  // (fixed bodies keep the world shapes of the last rebuild)
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    if (cw.need_world[i] && m.kind[i] != BodyKind::fixed) {
+      update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+      cw.world_sphere[i] = bounding_sphere(cw.world[i]);
+    }
+
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching)
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    if (!cw.live[k]) continue;
+    const ContactCandidate& cd = cw.candidates[k];
+    ContactSlot& slot = cw.slot[k];
+    const int a = cd.a, b = cd.b;
+    const double margin = 1e-9 * std::max(1.0, m.radius[a] + m.radius[b]);
     const ConvexPolyhedron& wa = cw.world[a];
     const ConvexPolyhedron& wb = cw.world[b];
     const BoundingSphere &sa = cw.world_sphere[a], &sb = cw.world_sphere[b];
