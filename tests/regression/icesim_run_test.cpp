@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -164,6 +165,35 @@ TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run"
   const RunResult c = run_case(third);
   CHECK(c.status == "complete");
   CHECK(RunReader(d / "split.h5").frame_times().back() <= 0.035 + 1e-12);
+}
+
+TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression][icesim]") {
+  Dir d("icesim_regression_progress_");
+  std::ostringstream sink;
+  RunOptions first = options(d, "run.h5", 0.03, sink);
+  RunOptions check = first;
+  check.check = true;
+  const std::int64_t total = std::llround(0.03 / run_case(check).time_step.dt);
+  first.interrupt_after_steps = total / 2;
+  REQUIRE(run_case(first).status == "interrupted");
+  // Resumed at half way and stopped again after one step: the last
+  // progress line says ~50 %, not this session's share.
+  std::ostringstream log;
+  RunOptions second = options(d, "run.h5", 0.03, sink);
+  second.case_path.clear();
+  second.resume = d / "run.ckpt.h5";
+  second.progress = true;
+  second.log = &log;
+  second.interrupt_after_steps = 1;
+  REQUIRE(run_case(second).status == "interrupted");
+  const std::string text = log.str();
+  INFO(text);
+  const std::regex line("icesim: ([0-9]+)%");
+  int percent = -1;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator(); ++it)
+    percent = std::stoi((*it)[1]);
+  CHECK(percent >= 45);
+  CHECK(percent <= 55);
 }
 
 TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and checkpoints", "[regression][icesim]") {

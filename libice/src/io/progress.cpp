@@ -40,18 +40,21 @@ void Progress::draw(double time, double L, std::int64_t broken, std::int64_t ste
   const double frac = span > 0 ? std::clamp((time - t_start_) / span, 0.0, 1.0) : 1.0;
   const double rate = wall > 0 ? steps / wall : 0.0;
   const double eta = frac > 0 ? wall * (1 - frac) / frac : -1;
+  // Shown: the share of the whole run (a resumed run starts where it was);
+  // the ETA comes from this session's pace.
+  const double done = t_end_ > 0 ? std::clamp(time / t_end_, 0.0, 1.0) : 1.0;
   char info[200];
   std::snprintf(info, sizeof info, "t = %.3f / %.3f s  L = %.3f m  %.0f steps/s  %s %s  broken beams %lld", time,
                 t_end_, L, rate, final ? "wall" : "ETA", duration(final ? wall : eta).c_str(),
                 static_cast<long long>(broken));
   if (tty_) {
-    const int width = 24, filled = static_cast<int>(frac * width);
+    const int width = 24, filled = static_cast<int>(done * width);
     std::string bar(static_cast<size_t>(filled), '#');
     bar.append(static_cast<size_t>(width - filled), '.');
-    out_ << "\r[" << bar << "] " << static_cast<int>(100 * frac) << "%  " << info << "\033[K";
+    out_ << "\r[" << bar << "] " << static_cast<int>(100 * done) << "%  " << info << "\033[K";
     if (final) out_ << "\n";
   } else {
-    out_ << "icesim: " << static_cast<int>(100 * frac) << "%  " << info << "\n";
+    out_ << "icesim: " << static_cast<int>(100 * done) << "%  " << info << "\n";
   }
   out_.flush();
 }
