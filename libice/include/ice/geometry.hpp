@@ -99,7 +99,9 @@ struct Overlap {
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 // The same with the bodies' bounding spheres given (bounding_sphere(a),
-// bounding_sphere(b); a caller that has them saves their cost).
+// bounding_sphere(b)), for callers that have them and have rejected near
+// misses already (contact): the early face-plane exit is skipped, which
+// saves its cost on overlapping pairs. Same result.
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
                   const BoundingSphere& sb);
 
@@ -110,6 +112,7 @@ Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Bo
 // blunted by a cut). No heap allocation within the fast path's limits (the
 // cut counts as one more plane of its body).
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a);
+// (with the spheres given: as intersect above)
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb);
 

@@ -49,6 +49,23 @@ Rule parallel_rule(const Plane& pa, const Plane& pb) {
   return c > 0.0 ? Rule::same : Rule::opposite;
 }
 
+// True when all of q's vertices lie on or outside one of p's planes: the
+// early exit of a near miss (intersect without spheres given; the side
+// masks find the same separation later, at the cost of the full
+// classification of both bodies).
+bool separated_by_planes(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
+  for (const Plane& pl : p.planes) {
+    bool all_out = true;
+    for (const Vec3& v : q.vertices)
+      if (pl.signed_distance(v) < 0.0) {
+        all_out = false;
+        break;
+      }
+    if (all_out) return true;
+  }
+  return false;
+}
+
 struct Accumulator {
   Vec3 o;  // reference point of the divergence sums, near the overlap
   detail::PolygonScratch scratch;
@@ -428,15 +445,17 @@ bool small_enough(const ConvexPolyhedron& p, const ConvexPolyhedron& q, size_t e
          p.vertices.size() * (q.planes.size() + extra) <= kMaxEntries;
 }
 
-// The cheap rejection shared by intersect and intersect_cut (false: A n B
+// The cheap rejections shared by intersect and intersect_cut (false: A n B
 // is certainly empty), then the coplanar tolerance and the reference point.
-// (The face-plane separation test follows in either path, on the distances
-// it computes anyway.)
+// plane_test: also the face planes' early exit (callers that give the
+// spheres have rejected near misses already; the face-plane separation is
+// found in either path anyway, on the distances it computes).
 bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
-             const BoundingSphere& sb, double& eps, Vec3& o) {
+             const BoundingSphere& sb, bool plane_test, double& eps, Vec3& o) {
   if (a.vertices.empty() || b.vertices.empty() || a.faces.empty() || b.faces.empty()) return false;
   const double reach = sa.radius + sb.radius;
   if ((sa.center - sb.center).squaredNorm() > reach * reach) return false;
+  if (plane_test && (separated_by_planes(a, b) || separated_by_planes(b, a))) return false;
   const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
   eps = kCoplanar * scale;
   o = 0.5 * (sa.center + sb.center);
@@ -444,10 +463,10 @@ bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Boundin
 }
 
 Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
-                           const BoundingSphere& sb, bool allow_small) {
+                           const BoundingSphere& sb, bool plane_test, bool allow_small) {
   double eps;
   Vec3 o;
-  if (!prepare(a, b, sa, sb, eps, o)) return {};
+  if (!prepare(a, b, sa, sb, plane_test, eps, o)) return {};
   if (allow_small && small_enough(a, b) && small_enough(b, a)) return intersect_small(a, b, eps, o);
   return intersect_general(a, b, eps, o);
 }
@@ -455,20 +474,18 @@ Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b,
 }  // namespace
 
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
-  return intersect(a, b, bounding_sphere(a), bounding_sphere(b));
+  return intersect_dispatch(a, b, bounding_sphere(a), bounding_sphere(b), true, true);
 }
 
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
                   const BoundingSphere& sb) {
-  return intersect_dispatch(a, b, sa, sb, true);
+  return intersect_dispatch(a, b, sa, sb, false, true);
 }
 
-Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a) {
-  return intersect_cut(a, b, cut, cut_a, bounding_sphere(a), bounding_sphere(b));
-}
+namespace {
 
-Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
-                      const BoundingSphere& sa, const BoundingSphere& sb) {
+Overlap intersect_cut_with(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                           const BoundingSphere& sa, const BoundingSphere& sb, bool plane_test) {
   const ConvexPolyhedron& p = cut_a ? a : b;
   const ConvexPolyhedron& q = cut_a ? b : a;
   const size_t nv = p.vertices.size();
@@ -477,11 +494,11 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
     return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
   double d[kMaxFaces];  // distances to the cut, snapped as clip does
   const detail::CutSides sides = detail::cut_distances(p, cut, d);
-  if (!sides.any_out) return intersect(a, b, sa, sb);  // the cut removes nothing
+  if (!sides.any_out) return intersect_dispatch(a, b, sa, sb, plane_test, true);  // the cut removes nothing
   if (!sides.any_in) return {};                // nothing is left
   double eps;
   Vec3 o;
-  if (!prepare(a, b, sa, sb, eps, o)) return {};  // A n B empty, so is the cut one
+  if (!prepare(a, b, sa, sb, plane_test, eps, o)) return {};  // A n B empty, so is the cut one
   BodyCut c{&cut, d};
   // The reference point on the cut plane, so the cut face adds nothing to
   // the sums. Better: at the corner where the cut meets two faces of the
@@ -518,8 +535,19 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
   return cut_a ? intersect_small(a, b, eps, o, c, {}) : intersect_small(a, b, eps, o, {}, c);
 }
 
+}  // namespace
+
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a) {
+  return intersect_cut_with(a, b, cut, cut_a, bounding_sphere(a), bounding_sphere(b), true);
+}
+
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                      const BoundingSphere& sa, const BoundingSphere& sb) {
+  return intersect_cut_with(a, b, cut, cut_a, sa, sb, false);
+}
+
 Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
-  return intersect_dispatch(a, b, bounding_sphere(a), bounding_sphere(b), false);
+  return intersect_dispatch(a, b, bounding_sphere(a), bounding_sphere(b), true, false);
 }
 
 }  // namespace ice
