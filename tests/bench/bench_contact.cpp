@@ -125,7 +125,8 @@ BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
 
 // The geometry kernel's share of BM_NarrowOverlapping: the same touching
 // pairs (with their crushing cuts, from the pairs' history) through
-// intersect / intersect_cut alone; items = touching pairs.
+// intersect / intersect_cut alone, called as contact calls them (bounding
+// spheres given), in candidate order; items = touching pairs.
 void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
   omp_set_num_threads(1);
   Pile p = make_pile(1000, -20e-6);
@@ -133,6 +134,7 @@ void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
   contact_forces(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);  // the cuts made at the first call are in place
   const auto& world = p.w.contact.world;
+  const auto& sphere = p.w.contact.world_sphere;  // as contact passes them
   std::vector<Plane> cut(p.s.contacts.size());
   for (std::size_t k = 0; k < cut.size(); ++k) {
     const ContactPair& h = p.s.contacts[k];
@@ -145,8 +147,9 @@ void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
     double v = 0.0;
     for (std::size_t k = 0; k < cut.size(); ++k) {
       const ContactPair& h = p.s.contacts[k];
-      const Overlap o = h.cut_body < 0 ? intersect(world[h.a], world[h.b])
-                                       : intersect_cut(world[h.a], world[h.b], cut[k], h.cut_body == 0);
+      const BoundingSphere &sa = sphere[h.a], &sb = sphere[h.b];
+      const Overlap o = h.cut_body < 0 ? intersect(world[h.a], world[h.b], sa, sb)
+                                       : intersect_cut(world[h.a], world[h.b], cut[k], h.cut_body == 0, sa, sb);
       v += o.volume;
     }
     benchmark::DoNotOptimize(v);

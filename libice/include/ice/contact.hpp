@@ -142,7 +142,9 @@ struct ContactWorkspace {
   std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
   std::vector<BoundingSphere> world_sphere;  // per body, bounding_sphere(world[i]), kept with it
   std::vector<std::uint8_t> in_candidate;    // per body
-  std::vector<std::uint8_t> live;            // per candidate: may touch this step (not bonded, spheres within reach)
+  std::vector<std::uint8_t> live;            // per candidate: 0, or 1 + its pair class if it may touch this step
+                                             // (not bonded, spheres within reach)
+  std::vector<std::int64_t> live_order;      // the live candidates in the order the narrow phase takes them
   std::vector<std::uint8_t> need_world;      // per body: in a live candidate (its world shape is brought up to date)
   bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
   // Counters (diagnostics and benchmarks).

@@ -7,6 +7,7 @@
 // three only reject pairs that are certainly apart (by a margin), so the
 // forces depend on the State alone, never on the cache.
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -214,7 +215,22 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   h.cut_offset = world.offset - world.normal.dot(s.position[cb]);
 }
 
+// The kind of contact a candidate is likely to be, for grouping: its
+// crushed body (none, a, b, from the history), whether a body is fixed,
+// and the main axis and sense of the direction from a to b.
+constexpr int pair_classes = 3 * 2 * 6;
+int pair_class(const Model& m, const State& s, const ContactWorkspace& cw, std::int64_t k) {
+  const ContactCandidate& cd = cw.candidates[k];
+  const int cut = cw.history_of[k] >= 0 ? s.contacts[cw.history_of[k]].cut_body + 1 : 0;
+  const int fixed = m.kind[cd.a] == BodyKind::fixed || m.kind[cd.b] == BodyKind::fixed;
+  const Vec3 d = s.position[cd.b] - s.position[cd.a];
+  int axis;
+  d.cwiseAbs().maxCoeff(&axis);
+  return (cut * 2 + fixed) * 6 + 2 * axis + (d[axis] > 0.0);
+}
+
 }  // namespace
+
 
 void contact_forces(const Model& m, State& s, Workspace& w) {
   const std::size_t nstruct = m.structures.size();
@@ -280,7 +296,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       reject(k);
       continue;
     }
-    cw.live[k] = 1;
+    cw.live[k] = static_cast<std::uint8_t>(1 + pair_class(m, s, cw, k));
     std::atomic_ref<std::uint8_t>(cw.need_world[a]).store(1, std::memory_order_relaxed);
     std::atomic_ref<std::uint8_t>(cw.need_world[b]).store(1, std::memory_order_relaxed);
   }
@@ -292,9 +308,21 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       cw.world_sphere[i] = bounding_sphere(cw.world[i]);
     }
 
+  // The live candidates grouped by the kind of contact they are likely to
+  // be (pair_class): similar pairs take similar branches through the
+  // kernel, so grouped they are predicted better. Each pair writes only its
+  // own slot: the order changes no result.
+  std::array<std::int64_t, pair_classes + 1> start{};
+  for (std::int64_t k = 0; k < ncand; ++k)
+    if (cw.live[k]) ++start[cw.live[k]];
+  for (int c = 0; c < pair_classes; ++c) start[c + 1] += start[c];
+  const std::int64_t nlive = start[pair_classes];
+  cw.live_order.resize(nlive);
+  for (std::int64_t k = 0; k < ncand; ++k)
+    if (cw.live[k]) cw.live_order[start[cw.live[k] - 1]++] = k;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching)
-  for (std::int64_t k = 0; k < ncand; ++k) {
-    if (!cw.live[k]) continue;
+  for (std::int64_t i = 0; i < nlive; ++i) {
+    const std::int64_t k = cw.live_order[i];
     const ContactCandidate& cd = cw.candidates[k];
     ContactSlot& slot = cw.slot[k];
     const int a = cd.a, b = cd.b;
