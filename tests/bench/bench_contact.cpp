@@ -7,7 +7,9 @@
 //  - BM_NarrowRejected: the same pile with 1 mm gaps (bounding spheres
 //    overlap, separating planes reject), items = candidate pairs;
 //  - BM_NarrowOverlapping: items = touching pairs of the overlapping pile
-//    (narrow phase + force law per pair, no broad phase);
+//    (narrow phase + force law per pair, no broad phase; the rejected
+//    candidates' time included);
+//  - BM_NarrowOverlappingPairsOnly: the same without the rejected candidates;
 //  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -122,6 +124,40 @@ void BM_NarrowOverlapping(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
+
+// BM_NarrowOverlapping without the rejected candidates: the candidate list
+// cut to the pairs that touch (no rebuild follows: nothing moves), so the
+// time is the narrow phase and force law of overlapping pairs alone.
+void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  ContactWorkspace& cw = p.w.contact;
+  std::vector<ContactCandidate> kept;
+  std::vector<Plane> plane;
+  std::vector<std::uint8_t> has;
+  for (std::size_t k = 0; k < cw.candidates.size(); ++k)
+    if (cw.slot_active[k] && cw.slot[k].active) {
+      kept.push_back(cw.candidates[k]);
+      plane.push_back(cw.separating_plane[k]);
+      has.push_back(cw.has_plane[k]);
+    }
+  cw.candidates = kept;
+  cw.separating_plane = plane;
+  cw.has_plane = has;
+  cw.slot.assign(kept.size(), ContactSlot{});
+  cw.slot_active.assign(kept.size(), 1);
+  contact_forces(p.m, p.s, p.w);
+  for (auto _ : state) {
+    contact_forces(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.contacts.data());
+  }
+  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.counters["candidates"] = static_cast<double>(cw.candidates.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+}
+BENCHMARK(BM_NarrowOverlappingPairsOnly)->Unit(benchmark::kMicrosecond);
 
 // The geometry kernel's share of BM_NarrowOverlapping: the same touching
 // pairs (with their crushing cuts, from the pairs' history) through
