@@ -115,12 +115,14 @@ void BM_NarrowOverlapping(benchmark::State& state) {
   Pile p = make_pile(1000, -20e-6);
   broad_phase(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);
+  const std::int64_t clipped0 = p.w.contact.clipped;
   for (auto _ : state) {
     contact_forces(p.m, p.s, p.w);
     benchmark::DoNotOptimize(p.s.contacts.data());
   }
   state.counters["touching"] = static_cast<double>(p.s.contacts.size());
   state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
+  state.counters["kernel_calls"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
