@@ -122,7 +122,7 @@ void BM_NarrowOverlapping(benchmark::State& state) {
   }
   state.counters["touching"] = static_cast<double>(p.s.contacts.size());
   state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
-  state.counters["kernel_calls"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
+  state.counters["exact_overlaps"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);

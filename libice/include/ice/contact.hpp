@@ -139,7 +139,8 @@ struct ContactWorkspace {
   std::vector<std::uint8_t> slot_active;     // per candidate: slot[k].active, compact (loops over
                                              // candidates read this, not the large slots); 1 = maybe
   std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
-  std::vector<ConvexPolyhedron> world;       // per body, world frame (kept current for bodies in candidates)
+  std::vector<ConvexPolyhedron> world;       // per body, world frame: current for the bodies of this step's live
+                                             // candidates (need_world); others keep an older pose
   std::vector<BoundingSphere> world_sphere;  // per body, bounding_sphere(world[i]), kept with it
   std::vector<std::uint8_t> in_candidate;    // per body
   std::vector<std::uint8_t> live;            // per candidate: 0, or 1 + its pair class if it may touch this step

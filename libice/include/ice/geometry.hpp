@@ -101,7 +101,8 @@ Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 // The same with the bodies' bounding spheres given (bounding_sphere(a),
 // bounding_sphere(b)), for callers that have them and have rejected near
 // misses already (contact): the early face-plane exit is skipped, which
-// saves its cost on overlapping pairs. Same result.
+// saves its cost on overlapping pairs. The same result, up to rounding for
+// bodies that touch exactly (the later test reads other distance bits).
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
                   const BoundingSphere& sb);
 

@@ -169,6 +169,14 @@ State read_checkpoint(const std::string& path, const Model& m) {
   if (s.structure_force.size() != m.structures.size())
     throw Error("checkpoint '" + path + "' has loads for " + std::to_string(s.structure_force.size()) +
                 " structures, the model " + std::to_string(m.structures.size()));
+  for (size_t k = 0; k < s.contacts.size(); ++k) {
+    const ContactPair& c = s.contacts[k];
+    if (c.a < 0 || c.b <= c.a || static_cast<size_t>(c.b) >= n || cut_body[k] < -1 || cut_body[k] > 1)
+      throw Error("checkpoint '" + path + "': contact pair " + std::to_string(k) + " (bodies " + std::to_string(c.a) +
+                  ", " + std::to_string(c.b) + ", crushed body " + std::to_string(cut_body[k]) +
+                  ") is not one of the model: it needs bodies a < b below " + std::to_string(n) +
+                  " and a crushed body of -1 (none), 0 (a) or 1 (b)");
+  }
   return s;
 }
 

@@ -22,7 +22,8 @@ PrismShape prism_shape_of(const ConvexPolyhedron& p) {
     return r;
   for (int k = 0; k < n; ++k) {
     const int k1 = (k + 1) % n;
-    if (p.faces[0].size() != static_cast<std::size_t>(n) || p.faces[0][k] != n - 1 - k || p.faces[1][k] != n + k ||
+    if (p.faces[0].size() != static_cast<std::size_t>(n) || p.faces[1].size() != static_cast<std::size_t>(n) ||
+        p.faces[0][k] != n - 1 - k || p.faces[1][k] != n + k ||
         p.faces[2 + k] != std::vector<int>{k, k1, n + k1, n + k})
       return r;
   }

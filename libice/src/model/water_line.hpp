@@ -3,7 +3,9 @@
 // at the waterline and sums, exactly, the submerged volume and its centroid
 // (divergence theorem with the reference point on the water plane, so the
 // cut face adds nothing) and, for drag, each face's submerged area and
-// centroid. Fast paths for bodies wholly dry or wholly submerged. Shared by
+// centroid. Fast paths for bodies wholly dry or wholly submerged, and a
+// closed form for a right prism whose side edges all cross the water line
+// (submerged_prism: the floating ice element, no clipping). Shared by
 // the water stage and finalize() so the buoyancy potential at t = 0 is the
 // same computation as in the run.
 #pragma once

@@ -221,7 +221,7 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
 constexpr int pair_classes = 3 * 2 * 6;
 int pair_class(const Model& m, const State& s, const ContactWorkspace& cw, std::int64_t k) {
   const ContactCandidate& cd = cw.candidates[k];
-  const int cut = cw.history_of[k] >= 0 ? s.contacts[cw.history_of[k]].cut_body + 1 : 0;
+  const int cut = cw.history_of[k] >= 0 ? std::clamp<int>(s.contacts[cw.history_of[k]].cut_body, -1, 1) + 1 : 0;
   const int fixed = m.kind[cd.a] == BodyKind::fixed || m.kind[cd.b] == BodyKind::fixed;
   const Vec3 d = s.position[cd.b] - s.position[cd.a];
   int axis;

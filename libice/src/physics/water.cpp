@@ -1,9 +1,10 @@
-// Still water (PHYSICS.md section 6; docs/theory.md, "Water"): buoyancy by
-// exact waterline clipping of each dynamic body, and quadratic drag per
+// Still water (PHYSICS.md section 6; docs/theory.md, "Water"): exact
+// buoyancy of each dynamic body's submerged part, and quadratic drag per
 // submerged face moving into the water,
 //   f = -1/2 rho_w C_d A_f max(0, v_f . n)^2 n   at the face's (submerged) centroid,
 // where A_f and the centroid are those of the face's submerged part. One
-// pass over the faces gives both (model/water_line.hpp).
+// pass gives both (model/water_line.hpp: a closed form for floating prisms,
+// waterline clipping of the faces otherwise).
 #include <cmath>
 
 #include "model/water_line.hpp"

@@ -91,6 +91,17 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   other.mass.push_back(1.0);
   other.shape.push_back(other.shape[0]);
   CHECK_THROWS_WITH(read_checkpoint(path, other), Catch::Contains("bodies"));
+  // Contact pairs that are not the model's are refused, naming the pair.
+  for (const auto& [body_a, body_b, cut] : {std::tuple{0, 1, 2}, std::tuple{0, 1, -2}, std::tuple{1, 1, 0},
+                                            std::tuple{0, 3, -1}}) {
+    State bad = s;
+    bad.contacts[0].a = body_a;
+    bad.contacts[0].b = body_b;
+    bad.contacts[0].cut_body = static_cast<std::int8_t>(cut);
+    write_checkpoint(path + ".pair", bad, info);
+    CHECK_THROWS_WITH(read_checkpoint(path + ".pair", m), Catch::Contains("contact pair 0"));
+  }
+  std::filesystem::remove(path + ".pair");
   // Not a checkpoint.
   std::ofstream(path + ".bad") << "junk";
   CHECK_THROWS_AS(read_checkpoint_info(path + ".bad"), Error);
