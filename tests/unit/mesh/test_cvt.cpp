@@ -10,6 +10,7 @@
 #include <set>
 
 #include "ice/mesh.hpp"
+#include "unit/mesh/scratch.hpp"
 
 using namespace ice;
 
@@ -274,7 +275,7 @@ TEST_CASE("non-convex polygon: convex cells, exact count, exact area", "[mesh]")
 }
 
 TEST_CASE("star polygon from a file: five reflex corners, no slivers", "[mesh]") {
-  const std::string path = std::string(ICE_BINARY_DIR) + "/test_star.csv";
+  const std::string path = test::scratch("test_star.csv").string();
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     std::fprintf(f, "x,y\n");
@@ -302,12 +303,12 @@ TEST_CASE("star polygon from a file: five reflex corners, no slivers", "[mesh]")
 }
 
 TEST_CASE("polygon files: CSV and JSON, errors name the line", "[mesh]") {
-  const std::string dir = std::string(ICE_BINARY_DIR) + "/";
   auto write = [&](const std::string& name, const std::string& text) {
-    std::FILE* f = std::fopen((dir + name).c_str(), "w");
+    const std::string path = test::scratch(name).string();
+    std::FILE* f = std::fopen(path.c_str(), "w");
     std::fputs(text.c_str(), f);
     std::fclose(f);
-    return dir + name;
+    return path;
   };
   const Outline a = read_polygon_file(write("sq.json", "{\"vertices\": [[0,0],[0,1],[1,1],[1,0]]}"));
   CHECK(outline_area(a) == Approx(1.0));  // clockwise input made counter-clockwise
@@ -316,7 +317,7 @@ TEST_CASE("polygon files: CSV and JSON, errors name the line", "[mesh]") {
   CHECK_THROWS_WITH(read_polygon_file(write("bad.csv", "0,0\n1,0\n1,x\n")), Catch::Contains("line 3"));
   CHECK_THROWS_WITH(read_polygon_file(write("bow.csv", "0,0\n1,1\n1,0\n0,1\n")), Catch::Contains("self-intersecting"));
   CHECK_THROWS_AS(read_polygon_file(write("bad.json", "[[0,0],[1,0],[1]]")), Error);
-  CHECK_THROWS_AS(read_polygon_file(dir + "does-not-exist.csv"), Error);
+  CHECK_THROWS_AS(read_polygon_file(test::scratch("does-not-exist.csv").string()), Error);
 }
 
 TEST_CASE("regions: predicates select cells by centroid", "[mesh]") {

@@ -9,17 +9,13 @@
 
 #include "ice/mesh.hpp"
 #include "ice/util/h5.hpp"
+#include "unit/mesh/scratch.hpp"
 
 using namespace ice;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  // One folder per process: ctest runs these test cases in parallel.
-  const fs::path d = fs::path(ICE_BINARY_DIR) / "test_scratch" / ("mesh_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
+using test::scratch;
 SheetMesh ring_mesh() {
   MeshOptions o;
   o.elements = 200;
