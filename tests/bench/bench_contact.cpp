@@ -10,6 +10,8 @@
 //    (narrow phase + force law per pair, no broad phase; the rejected
 //    candidates' time included);
 //  - BM_NarrowOverlappingPairsOnly: the same without the rejected candidates;
+//  - BM_NarrowOverlappingCvtPile: the same on a pile of CVT prisms (the
+//    solver's ice elements) instead of boxes;
 //  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "ice/contact.hpp"
+#include "ice/mesh.hpp"
 #include "ice/model.hpp"
 #include "ice/state.hpp"
 #include "ice/step.hpp"
@@ -31,6 +34,51 @@ struct Pile {
   State s;
   Workspace w;
 };
+
+// Ten layers of the same CVT tessellation of a square (ice elements as the
+// solver meshes them: mostly hexagonal prisms, 0.045 m thick), each cell
+// grown by `grow` about its centroid so that neighbours overlap along their
+// shared walls, layers overlapping by 20 um, small random tilts, on a fixed
+// floor. The crushed contacts it settles into are what a rubble pile of
+// ice elements gives the narrow phase.
+Pile make_cvt_pile(int n, double grow) {
+  Pile p;
+  Model& m = p.m;
+  m.switches.water = false;
+  const int per_layer = n / 10;
+  const double h = 0.045, cell = 0.2, side = cell * std::sqrt(static_cast<double>(per_layer));
+  ice::MeshOptions o;
+  o.thickness = h;
+  o.elements = per_layer;
+  o.seed = 1;
+  const ice::SheetMesh mesh = ice::make_sheet_mesh(ice::rect_outline(side, side), o);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int floor = add_body(m, ConvexPolyhedron::box(Vec3(-1, -side, -0.5), Vec3(side + 1, side, 0)), 1.0,
+                             BodyKind::fixed, BodyRole::structure);
+  m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
+  m.structure_of[floor] = 0;
+  for (int k = 0; k < 10; ++k)
+    for (const auto& plan : mesh.cells) {
+      Vec2 c = Vec2::Zero();
+      for (const Vec2& v : plan) c += v;
+      c /= static_cast<double>(plan.size());
+      std::vector<Vec2> grown;
+      for (const Vec2& v : plan) grown.push_back(c + (1.0 + grow) * (v - c));
+      const Mat3 R = (Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitX()) * Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitY()) *
+                      Eigen::AngleAxisd(0.01 * u(rng), Vec3::UnitZ()))
+                         .toRotationMatrix();
+      const Vec3 at(c.x(), c.y(), (k + 0.5) * (h - 20e-6));
+      const ConvexPolyhedron b = ConvexPolyhedron::prism(grown, -h / 2, h / 2);
+      add_body(m, b.transformed(Mat3::Identity(), -Vec3(c.x(), c.y(), 0.0)).transformed(R, at), m.ice_density,
+               BodyKind::dynamic, BodyRole::ice);
+    }
+  finalize(m);
+  m.dt = 0.5 * stable_time_step(m);
+  p.s = initial_state(m);
+  p.w.resize(m);
+  return p;
+}
 
 Pile make_pile(int n, double gap) {
   Pile p;
@@ -160,6 +208,29 @@ void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 BENCHMARK(BM_NarrowOverlappingPairsOnly)->Unit(benchmark::kMicrosecond);
+
+// BM_NarrowOverlapping on the CVT pile (hexagonal-ish prisms): items =
+// touching pairs, the non-touching candidates' time included.
+void BM_NarrowOverlappingCvtPile(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_cvt_pile(1000, 2e-4);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  const std::int64_t clipped0 = p.w.contact.clipped;
+  for (auto _ : state) {
+    contact_forces(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.contacts.data());
+  }
+  int cut = 0;
+  for (const ContactPair& c : p.s.contacts) cut += c.cut_body >= 0;
+  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.counters["crushed"] = cut;
+  state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
+  state.counters["exact_overlaps"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+}
+BENCHMARK(BM_NarrowOverlappingCvtPile)->Unit(benchmark::kMicrosecond);
 
 // The geometry kernel's share of BM_NarrowOverlapping: the same touching
 // pairs (with their crushing cuts, from the pairs' history) through
