@@ -34,6 +34,7 @@ inline constexpr int max_waterline_body_vertices = 256;
 // stage is bound by memory traffic).
 template <class FaceFn>
 inline bool submerged_prism(const Model& m, int body, const Vec3& up, double offset, FaceFn&& face, Submerged& s) {
+  if (static_cast<std::size_t>(body) >= m.prism.size()) return false;
   const PrismShape& pr = m.prism[body];
   const int n = pr.sides;
   if (n == 0 || 2 * n > max_waterline_body_vertices) return false;

@@ -231,7 +231,6 @@ int pair_class(const Model& m, const State& s, const ContactWorkspace& cw, std::
 
 }  // namespace
 
-
 void contact_forces(const Model& m, State& s, Workspace& w) {
   const std::size_t nstruct = m.structures.size();
   s.structure_force.assign(nstruct, Vec3::Zero());
