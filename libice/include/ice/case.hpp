@@ -45,6 +45,7 @@ struct IceCoverSpec {
   double gap = 0.0;      // between the moving strip and the cover [m]; 0: the ice thickness
   double width = 1.0;    // of each side's cover [m]
   int blocks = 1;        // blocks per side along x
+  double ahead = 0.0;    // the cover also reaches this far past the sheet's edge, beside the structures [m]
 };
 
 // A constant external force on a set of ice cells from t = 0 (verification

@@ -35,7 +35,7 @@ const char* const defaults_text = R"({
   "time": {"dt": "auto", "safety_factor": 0.5, "duration": 330.0},
   "drive": {"enabled": true, "speed": 0.05, "direction": [-1.0, 0.0, 0.0], "band": 0.0, "region": ""},
   "hold": {"region": ""},
-  "ice_cover": {"enabled": false, "gap": 0.0, "width": 1.0, "blocks": 1},
+  "ice_cover": {"enabled": false, "gap": 0.0, "width": 1.0, "blocks": 1, "ahead": 0.0},
   "structures": [],
   "loads": [],
   "mesh": {"file": "", "shape": "rect", "width": 4.6, "length": 17.5, "radius": 0.0, "inner_radius": 0.0,
@@ -405,6 +405,7 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   k.ice_cover.gap = c.non_negative(r, "ice_cover.gap", "gap [m] (0: ice thickness)");
   k.ice_cover.width = c.positive(r, "ice_cover.width", "cover width [m]");
   k.ice_cover.blocks = c.integer(r, "ice_cover.blocks", 1, "blocks per side");
+  k.ice_cover.ahead = c.non_negative(r, "ice_cover.ahead", "reach past the sheet's edge [m]");
 
   for (size_t i = 0; i < r["structures"].size(); ++i) {
     const std::string p = "structures." + std::to_string(i);

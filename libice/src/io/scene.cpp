@@ -193,16 +193,18 @@ Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
     }
   }
 
-  // Static ice cover beside the moving strip (fixed boxes at the same draft).
+  // Static ice cover beside the moving strip (fixed boxes at the same draft),
+  // from `ahead` past the sheet's edge (beside the structures) to its far end.
   if (c.ice_cover.enabled) {
     const double gap = c.ice_cover.gap > 0 ? c.ice_cover.gap : h;
-    const double length = e.x_max - e.x_min, piece = length / c.ice_cover.blocks;
+    const double x0 = e.x_min - c.ice_cover.ahead;
+    const double length = e.x_max - x0, piece = length / c.ice_cover.blocks;
     for (int side = 0; side < 2; ++side) {
       const double y0 = side == 0 ? e.y_max + gap : e.y_min - gap - c.ice_cover.width;
       std::vector<ConvexPolyhedron> parts;
       for (int k = 0; k < c.ice_cover.blocks; ++k)
-        parts.push_back(ConvexPolyhedron::box(Vec3(e.x_min + k * piece, y0, z_bottom),
-                                              Vec3(e.x_min + (k + 1) * piece, y0 + c.ice_cover.width, z_bottom + h)));
+        parts.push_back(ConvexPolyhedron::box(Vec3(x0 + k * piece, y0, z_bottom),
+                                              Vec3(x0 + (k + 1) * piece, y0 + c.ice_cover.width, z_bottom + h)));
       add_structure(side == 0 ? "ice_cover_left" : "ice_cover_right", StructureType::ice_cover, length, parts,
                     BodyRole::ice_cover);
     }

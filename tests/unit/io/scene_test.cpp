@@ -165,6 +165,23 @@ TEST_CASE("scene: static ice cover beside the strip behind a gap of h", "[io][sc
   }
 }
 
+TEST_CASE("scene: the ice cover reaches `ahead` past the sheet's edge, beside the structures", "[io][scene]") {
+  for (const double ahead : {0.0, 0.3}) {
+    const Case c = small_case(R"("ice_cover": {"enabled": true, "blocks": 3, "ahead": )" + std::to_string(ahead) + "}");
+    const Model m = build_model(c, small_mesh());
+    double ice_lo = 1e300, ice_hi = -1e300, cover_lo = 1e300, cover_hi = -1e300;
+    for (int b = 0; b < m.body_count(); ++b)
+      for (size_t v = 0; v < m.shape[b].vertices.size(); ++v) {
+        const double x = world_vertex(m, b, int(v)).x();
+        if (m.role[b] == BodyRole::ice) ice_lo = std::min(ice_lo, x), ice_hi = std::max(ice_hi, x);
+        if (m.role[b] == BodyRole::ice_cover) cover_lo = std::min(cover_lo, x), cover_hi = std::max(cover_hi, x);
+      }
+    INFO("ahead " << ahead);
+    CHECK(cover_lo == Approx(ice_lo - ahead).margin(1e-12));
+    CHECK(cover_hi == Approx(ice_hi).margin(1e-12));
+  }
+}
+
 TEST_CASE("scene: mesh thickness must match the case", "[io][scene]") {
   CHECK_THROWS_WITH(build_model(small_case(), small_mesh(0.05)), Catch::Contains("mesh") || Catch::Contains("thickness"));
 }
