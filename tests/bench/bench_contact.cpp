@@ -158,20 +158,29 @@ void BM_NarrowRejected(benchmark::State& state) {
 }
 BENCHMARK(BM_NarrowRejected)->Unit(benchmark::kMicrosecond);
 
-void BM_NarrowOverlapping(benchmark::State& state) {
-  omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+// Times contact_forces on a pile made ready by the caller; items =
+// touching pairs; exact_overlaps = pairs reaching the exact overlap per call.
+void time_overlapping_pile(benchmark::State& state, Pile& p) {
   const std::int64_t clipped0 = p.w.contact.clipped;
   for (auto _ : state) {
     contact_forces(p.m, p.s, p.w);
     benchmark::DoNotOptimize(p.s.contacts.data());
   }
+  int cut = 0;
+  for (const ContactPair& c : p.s.contacts) cut += c.cut_body >= 0;
   state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.counters["crushed"] = cut;
   state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
   state.counters["exact_overlaps"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+}
+
+void BM_NarrowOverlapping(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
 
@@ -199,13 +208,7 @@ void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
   cw.slot.assign(kept.size(), ContactSlot{});
   cw.slot_active.assign(kept.size(), 1);
   contact_forces(p.m, p.s, p.w);
-  for (auto _ : state) {
-    contact_forces(p.m, p.s, p.w);
-    benchmark::DoNotOptimize(p.s.contacts.data());
-  }
-  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
-  state.counters["candidates"] = static_cast<double>(cw.candidates.size());
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+  time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingPairsOnly)->Unit(benchmark::kMicrosecond);
 
@@ -217,18 +220,7 @@ void BM_NarrowOverlappingCvtPile(benchmark::State& state) {
   broad_phase(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);
-  const std::int64_t clipped0 = p.w.contact.clipped;
-  for (auto _ : state) {
-    contact_forces(p.m, p.s, p.w);
-    benchmark::DoNotOptimize(p.s.contacts.data());
-  }
-  int cut = 0;
-  for (const ContactPair& c : p.s.contacts) cut += c.cut_body >= 0;
-  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
-  state.counters["crushed"] = cut;
-  state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
-  state.counters["exact_overlaps"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+  time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingCvtPile)->Unit(benchmark::kMicrosecond);
 
