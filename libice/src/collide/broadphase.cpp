@@ -201,9 +201,11 @@ void rebuild(const Model& m, const State& s, ContactWorkspace& cw) {
   for (const auto& c : cw.candidates) cw.in_candidate[c.a] = cw.in_candidate[c.b] = 1;
   cw.world.resize(n);
   cw.world_sphere.resize(n);
+  // Fixed bodies' world shapes, once per rebuild (they do not move);
+  // contact_forces updates the moving ones it needs each step.
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i)
-    if (cw.in_candidate[i]) {
+    if (cw.in_candidate[i] && m.kind[i] == BodyKind::fixed) {
       update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
       cw.world_sphere[i] = bounding_sphere(cw.world[i]);
     }
