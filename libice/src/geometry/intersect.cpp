@@ -30,8 +30,9 @@ namespace {
 // entries of each vertex-to-plane distance table.
 constexpr size_t kMaxFaces = 64;
 constexpr size_t kMaxEntries = 1024;
-// Up to kLanes planes are stored as kLanes columns, zero padded, so that a
-// point's distances to all of them are one fixed-width vector operation.
+// Up to kLanes planes are stored as kLanes columns, up to 2 kLanes as
+// 2 kLanes, zero padded, so that a point's distances to all of them are one
+// or two fixed-width vector operations (a hexagonal prism and a cut: 9).
 constexpr int kLanes = 8;
 
 // Relative tolerances of the coplanar-face rule: a face of A and a face of B
@@ -164,7 +165,7 @@ struct SideMasks {
   // Per face of p: OR of out, AND of nonneg, AND of near over its vertices.
   uint64_t face_out[kMaxFaces], face_nonneg[kMaxFaces], face_near[kMaxFaces];
   uint64_t same[kMaxFaces];  // coplanar-same planes of q, per face of p
-  double d[kMaxEntries + kLanes];  // d[v * stride + j], vertex-major (+ room for padded writes)
+  double d[kMaxEntries + 2 * kLanes];  // d[v * stride + j], vertex-major (+ room for padded writes)
   size_t stride = 0;         // planes of q, and q's cut plane if any
 };
 
@@ -173,12 +174,12 @@ struct SideMasks {
 struct PlaneColumns {
   const double *nx, *ny, *nz, *off;
   int n = 0;
-  int lanes = 0;  // columns stored: kLanes (padded) when n <= kLanes, else n
-  // buf holds 4 x max(planes, kLanes); extra (q's cut plane) goes last.
+  int lanes = 0;  // columns stored: n padded to kLanes or 2 kLanes, else n
+  // buf holds 4 x max(planes, 2 kLanes); extra (q's cut plane) goes last.
   void set(const ConvexPolyhedron& q, double* buf, const Plane* extra = nullptr) {
     const int nq = static_cast<int>(q.planes.size());
     n = nq + (extra ? 1 : 0);
-    lanes = std::max(n, kLanes);
+    lanes = n <= kLanes ? kLanes : n <= 2 * kLanes ? 2 * kLanes : n;
     const int L = lanes;
     double* w[4] = {buf, buf + L, buf + 2 * L, buf + 3 * L};
     const Plane none{Vec3::Zero(), 0.0};
@@ -221,33 +222,50 @@ inline SignBits sign_bits(const double* d, int n, double eps) {
   return b;
 }
 
-// Signed distances of x to every plane into d[0..n), d holding c.lanes
-// values (the padding gets zeros), and their sign bits. Not inlined: both
+// Signed distances of the points x[0..nx) to every plane, point i's into
+// d[i * stride ..], and their sign bits into bits[i] (when given). A row
+// writes c.lanes values (the padding gets zeros; the next row overwrites
+// them), so d needs room for them after the last row. Not inlined: both
 // intersection paths call this one function, so their distances are the
-// same bits. With AVX-512 and at most kLanes planes the bits come from the
-// register the distances are in (reading back the stored distances as one
+// same bits. With AVX-512 and at most 2 kLanes planes the bits come from the
+// registers the distances are in (reading back the stored distances as one
 // vector would stall on store forwarding).
-[[gnu::noinline]] SignBits distances_to_planes(const PlaneColumns& c, const Vec3& x, double eps, double* d) {
-  const double px = x.x(), py = x.y(), pz = x.z();
+[[gnu::noinline]] void distances_to_planes(const PlaneColumns& c, const Vec3* x, int nx, double eps, double* d,
+                                           size_t stride, SignBits* bits) {
 #if defined(__AVX512F__)
-  if (c.lanes == kLanes) {
-    __m512d t = _mm512_mul_pd(_mm512_loadu_pd(c.nx), _mm512_set1_pd(px));
-    t = _mm512_fmadd_pd(_mm512_loadu_pd(c.ny), _mm512_set1_pd(py), t);
-    t = _mm512_fmadd_pd(_mm512_loadu_pd(c.nz), _mm512_set1_pd(pz), t);
-    t = _mm512_sub_pd(t, _mm512_loadu_pd(c.off));
-    _mm512_storeu_pd(d, t);
-    const __m512d zero = _mm512_setzero_pd();
-    const unsigned keep = (1u << c.n) - 1;
-    SignBits b;
-    b.out = _mm512_cmp_pd_mask(t, zero, _CMP_GT_OQ) & keep;
-    b.nonneg = _mm512_cmp_pd_mask(t, zero, _CMP_GE_OQ) & keep;
-    b.near = _mm512_cmp_pd_mask(_mm512_abs_pd(t), _mm512_set1_pd(eps), _CMP_LE_OQ) & keep;
-    return b;
+  if (c.lanes == kLanes || c.lanes == 2 * kLanes) {
+    const int blocks = c.lanes / kLanes;
+    const __m512d zero = _mm512_setzero_pd(), e = _mm512_set1_pd(eps);
+    for (int i = 0; i < nx; ++i) {
+      const __m512d px = _mm512_set1_pd(x[i].x()), py = _mm512_set1_pd(x[i].y()), pz = _mm512_set1_pd(x[i].z());
+      double* di = d + i * stride;
+      SignBits b;
+      for (int k = 0; k < blocks; ++k) {
+        const int o = k * kLanes;
+        __m512d t = _mm512_mul_pd(_mm512_loadu_pd(c.nx + o), px);
+        t = _mm512_fmadd_pd(_mm512_loadu_pd(c.ny + o), py, t);
+        t = _mm512_fmadd_pd(_mm512_loadu_pd(c.nz + o), pz, t);
+        t = _mm512_sub_pd(t, _mm512_loadu_pd(c.off + o));
+        _mm512_storeu_pd(di + o, t);
+        if (bits) {
+          const int left = c.n - o;
+          const __mmask8 keep = left >= kLanes ? 0xff : static_cast<__mmask8>((1u << left) - 1);
+          b.out |= uint64_t{_mm512_mask_cmp_pd_mask(keep, t, zero, _CMP_GT_OQ)} << o;
+          b.nonneg |= uint64_t{_mm512_mask_cmp_pd_mask(keep, t, zero, _CMP_GE_OQ)} << o;
+          b.near |= uint64_t{_mm512_mask_cmp_pd_mask(keep, _mm512_abs_pd(t), e, _CMP_LE_OQ)} << o;
+        }
+      }
+      if (bits) bits[i] = b;
+    }
+    return;
   }
 #endif
-  const int n = c.lanes == kLanes ? kLanes : c.n;
-  for (int j = 0; j < n; ++j) d[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
-  return sign_bits(d, c.n, eps);
+  for (int i = 0; i < nx; ++i) {
+    const double px = x[i].x(), py = x[i].y(), pz = x[i].z();
+    double* di = d + i * stride;
+    for (int j = 0; j < c.lanes; ++j) di[j] = c.nx[j] * px + c.ny[j] * py + c.nz[j] * pz - c.off[j];
+    if (bits) bits[i] = sign_bits(di, c.n, eps);
+  }
 }
 
 void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane* q_cut, double eps, SideMasks& s) {
@@ -257,11 +275,9 @@ void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane*
   cols.set(q, buf, q_cut);
   const int nq = cols.n;
   s.stride = static_cast<size_t>(nq);
-  for (int v = 0; v < np; ++v) {
-    double* dv = s.d + static_cast<size_t>(v) * nq;
-    const SignBits bits = distances_to_planes(cols, p.vertices[v], eps, dv);
-    s.out[v] = bits.out, s.nonneg[v] = bits.nonneg, s.near[v] = bits.near;
-  }
+  SignBits bits[kMaxFaces];
+  distances_to_planes(cols, p.vertices.data(), np, eps, s.d, s.stride, bits);
+  for (int v = 0; v < np; ++v) s.out[v] = bits[v].out, s.nonneg[v] = bits[v].nonneg, s.near[v] = bits[v].near;
   const int nf = static_cast<int>(p.faces.size());
   for (int f = 0; f < nf; ++f) {
     uint64_t out = 0, nonneg = ~uint64_t{0}, near = ~uint64_t{0};
@@ -363,11 +379,11 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
 // d[j * np + v]: distance of p's vertex v to q's plane j.
 std::vector<double> distance_table(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
   const size_t np = p.vertices.size(), nq = q.planes.size();
-  std::vector<double> d(nq * np), buf(4 * std::max<size_t>(nq, kLanes)), dv(std::max<size_t>(nq, kLanes));
+  std::vector<double> d(nq * np), buf(4 * std::max<size_t>(nq, 2 * kLanes)), dv(std::max<size_t>(nq, 2 * kLanes));
   PlaneColumns cols;
   cols.set(q, buf.data());
   for (size_t v = 0; v < np; ++v) {
-    distances_to_planes(cols, p.vertices[v], 0.0, dv.data());
+    distances_to_planes(cols, &p.vertices[v], 1, 0.0, dv.data(), 0, nullptr);
     for (size_t j = 0; j < nq; ++j) d[j * np + v] = dv[j];
   }
   return d;
