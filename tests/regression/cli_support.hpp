@@ -17,18 +17,23 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
-// Runs build/bin/<tool> with shell-quoted args and captures its output.
-inline CommandResult run_tool(const std::string& tool, const std::string& args) {
-  const std::string exe = std::string(ICE_BINARY_DIR) + "/bin/" + tool;
-  REQUIRE(std::filesystem::exists(exe));  // built by `make build` / `make test`
+// Runs a shell command line and captures its output (stdout and stderr).
+inline CommandResult run_command(const std::string& command) {
   CommandResult r;
-  FILE* p = popen((exe + " " + args + " 2>&1").c_str(), "r");
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
   REQUIRE(p);
   char buf[4096];
   while (size_t k = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
   const int s = pclose(p);
   r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
   return r;
+}
+
+// Runs build/bin/<tool> with shell-quoted args and captures its output.
+inline CommandResult run_tool(const std::string& tool, const std::string& args) {
+  const std::string exe = std::string(ICE_BINARY_DIR) + "/bin/" + tool;
+  REQUIRE(std::filesystem::exists(exe));  // built by `make build` / `make test`
+  return run_command(exe + " " + args);
 }
 
 // A fresh temporary folder, removed with everything in it.
