@@ -77,32 +77,26 @@ struct Accumulator {
 };
 
 // Clips face f of p by the planes of q that next_cut() yields (ncut of
-// them; index q.planes.size() is q's extra cut plane q_cut) and adds the
-// piece. With pre (distances of p's vertices to p's own cut plane, some
-// of the face's > 0) the face is first cut by that plane. The first cut by
-// q uses precomputed distances of p's vertices, first[v * stride], unless
-// the face was cut before; later cuts act on new vertices.
+// them; index q.planes.size() is the cut plane `cut` of intersect_cut,
+// whichever body it blunts) and adds the piece. The first cut uses
+// precomputed distances of p's vertices, first[v * stride]; later cuts act
+// on new vertices.
 template <class NextCut>
-void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, const Plane* q_cut,
-                  const double* first, size_t stride, int ncut, NextCut next_cut, bool p_is_a, Accumulator& acc,
-                  const double* pre = nullptr) {
+void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, const Plane* cut,
+                  const double* first, size_t stride, int ncut, NextCut next_cut, bool p_is_a, Accumulator& acc) {
   const auto& loop = p.faces[f];
   const int n = static_cast<int>(loop.size());
   const int nq = static_cast<int>(q.planes.size());
   const Vec3* poly;
   int m = n, which = 0, c = 0;
-  if (pre || ncut > 0) {
-    // The first cut (p's own, or q's first) reads the body's vertices and
-    // the precomputed distances; the masks guarantee it really cuts, so the
-    // shortcuts below are not needed for it.
+  if (ncut > 0) {
+    // The first cut reads the body's vertices and the precomputed
+    // distances; the masks guarantee it really cuts, so the shortcuts below
+    // are not needed for it.
     double* d = acc.scratch.distances(n);
-    if (pre) {
-      for (int k = 0; k < n; ++k) d[k] = pre[loop[k]];
-    } else {
-      for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
-      next_cut();
-      c = 1;
-    }
+    for (int k = 0; k < n; ++k) d[k] = first[loop[k] * stride];
+    next_cut();
+    c = 1;
     Vec3* out = acc.scratch.points(0, 2 * n);
     m = detail::clip_polygon_indexed(p.vertices.data(), loop.data(), d, n, out);
     poly = out;
@@ -113,7 +107,7 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
   }
   for (; c < ncut && m >= 3; ++c) {
     const int j = next_cut();
-    const Plane& pl = j < nq ? q.planes[j] : *q_cut;
+    const Plane& pl = j < nq ? q.planes[j] : *cut;
     double* d = acc.scratch.distances(m);
     double dmin = INFINITY, dmax = -INFINITY;
     for (int k = 0; k < m; ++k) {
@@ -147,16 +141,6 @@ Overlap finish(const Accumulator& acc) {
 }
 
 // ---- fast path: at most 64 faces and 64 vertices per body -----------------
-
-// A body's optional half-space cut (intersect_cut) as seen by the fast
-// path: the plane, and the distances of the body's vertices to it.
-struct BodyCut {
-  const Plane* plane = nullptr;
-  const double* d = nullptr;
-  uint64_t cut_off = 0;    // faces wholly on or outside the cut
-  uint64_t crossing = 0;   // faces the cut crosses
-  uint64_t through_o = 0;  // faces whose planes pass through the reference point: they add nothing
-};
 
 struct SideMasks {
   // Per vertex of p, bit j for plane j of q: outside (d > 0), not inside
@@ -301,8 +285,10 @@ bool separated(const SideMasks& s, size_t np) {
   return all != 0;
 }
 
-void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const ConvexPolyhedron& q, const BodyCut& q_cut,
-                     const SideMasks& s, bool p_is_a, Accumulator& acc) {
+// skip: faces of p that add nothing (their planes pass through the
+// reference point; only the cut body's, whose area vector is not summed).
+void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane* cut, const SideMasks& s,
+                     uint64_t skip, bool p_is_a, Accumulator& acc) {
   const int nf = static_cast<int>(p.faces.size());
   const size_t nq = s.stride;
   for (int f = 0; f < nf; ++f) {
@@ -313,13 +299,7 @@ void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const Conv
     } else if (s.same[f]) {
       continue;  // the face is counted on A
     }
-    if (gone) continue;  // wholly outside (or on) some plane of q
-    if (p_cut.through_o >> f & 1) continue;  // (only the cut body: its area vector is not summed)
-    const double* pre = nullptr;  // p's own cut applies to this face
-    if (p_cut.plane) {
-      if (p_cut.cut_off >> f & 1) continue;
-      if (p_cut.crossing >> f & 1) pre = p_cut.d;
-    }
+    if (gone || (skip >> f & 1)) continue;  // wholly outside (or on) some plane of q or the cut
     const int ncut = std::popcount(cuts);
     const double* first = ncut ? s.d + std::countr_zero(cuts) : nullptr;
     auto next_cut = [&cuts]() {
@@ -327,25 +307,77 @@ void add_faces_small(const ConvexPolyhedron& p, const BodyCut& p_cut, const Conv
       cuts &= cuts - 1;
       return j;
     };
-    clip_and_add(p, f, q, q_cut.plane, first, nq, ncut, next_cut, p_is_a, acc, pre);
+    clip_and_add(p, f, q, cut, first, nq, ncut, next_cut, p_is_a, acc);
   }
 }
 
-// A n B, or with a cut (at most one of cut_a, cut_b) (A n H) n B or
-// A n (B n H). The cut plane is one more plane of its body, index
-// faces.size(), with no face of its own: the reference point o then lies
-// on it, so its face adds nothing to the volume sums, and its area follows
-// from the closed surface (finish).
+// A n B, or with a cut (A n H) n B (cut_a) or A n (B n H). The cut plane
+// H is one more plane of both bodies' classification, after the other
+// body's planes, and it has no face: the reference point then lies on it,
+// so its face adds nothing to the volume sums, and its area follows from the
+// closed surface (finish). o: the reference point without a cut.
 Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o,
-                        const BodyCut& cut_a = {}, const BodyCut& cut_b = {}) {
-  SideMasks ma, mb;  // a against b's planes, b against a's planes
-  classify(a, b, cut_b.plane, eps, ma);
-  classify(b, a, cut_a.plane, eps, mb);
+                        const Plane* cut = nullptr, bool cut_a = false) {
+  const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
+  SideMasks ma, mb;  // a against b's planes (and the cut), b against a's planes (and the cut)
+  Accumulator acc;
+  acc.o = o;
+  uint64_t skip = 0;
+  if (cut) {
+    // The cut body p first: the cut's side of each of its vertices.
+    const ConvexPolyhedron& p = cut_a ? a : b;
+    SideMasks& mp = cut_a ? ma : mb;
+    classify(p, cut_a ? b : a, cut, eps, mp);
+    const int lane = cut_a ? nfb : nfa;
+    const uint64_t bit = uint64_t{1} << lane;
+    const size_t nv = p.vertices.size();
+    uint64_t out = 0, nonneg = ~uint64_t{0};
+    for (size_t v = 0; v < nv; ++v) out |= mp.out[v], nonneg &= mp.nonneg[v];
+    if (!(out & bit)) return intersect_small(a, b, eps, o);  // the cut removes nothing
+    if (nonneg & bit) return {};                              // nothing is left
+    const int nf = static_cast<int>(p.faces.size());
+    uint64_t crossing = 0;
+    for (int f = 0; f < nf; ++f) {
+      mp.face_near[f] &= ~bit;  // (a face is not coplanar with its own body's cut)
+      if ((mp.face_out[f] & bit) && !(mp.face_nonneg[f] & bit)) crossing |= uint64_t{1} << f;
+    }
+    // The reference point on the cut plane, so the cut face adds nothing to
+    // the sums. Better: at the corner where the cut meets two faces of the
+    // cut body that it crosses (near the overlap, which lies at the cut):
+    // their pieces then add nothing either, and the cut body's pieces count
+    // only for volume and moment (S_A comes from the other body's pieces or
+    // is A's own), so they are skipped.
+    int f1 = -1, f2 = -1;
+    double best = 0.5;  // |det| of the three unit normals: the corner must be well conditioned
+    for (uint64_t i = crossing; i; i &= i - 1) {
+      const int fi = std::countr_zero(i);
+      const Vec3 ci = cut->normal.cross(p.planes[fi].normal);
+      for (uint64_t j = i & (i - 1); j; j &= j - 1) {
+        const int fj = std::countr_zero(j);
+        const double det = std::abs(ci.dot(p.planes[fj].normal));
+        if (det > best) best = det, f1 = fi, f2 = fj;
+      }
+    }
+    if (f1 >= 0) {
+      const Vec3 &n0 = cut->normal, &n1 = p.planes[f1].normal, &n2 = p.planes[f2].normal;
+      const double det = n0.dot(n1.cross(n2));
+      acc.o = (cut->offset * n1.cross(n2) + p.planes[f1].offset * n2.cross(n0) +
+               p.planes[f2].offset * n0.cross(n1)) /
+              det;
+      skip = uint64_t{1} << f1 | uint64_t{1} << f2;
+    } else {
+      acc.o = o - cut->signed_distance(o) * cut->normal;
+    }
+    acc.sum_b = cut_a;  // S_A includes A's cut face: take -S_B
+    classify(cut_a ? b : a, p, cut, eps, cut_a ? mb : ma);
+  } else {
+    classify(a, b, nullptr, eps, ma);
+    classify(b, a, nullptr, eps, mb);
+  }
   if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return {};
   // Coplanar pairs: face i of A near plane j of B, or face j of B near plane i of A.
-  const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
-  const auto plane_a = [&](int i) -> const Plane& { return i < nfa ? a.planes[i] : *cut_a.plane; };
-  const auto plane_b = [&](int j) -> const Plane& { return j < nfb ? b.planes[j] : *cut_b.plane; };
+  const auto plane_a = [&](int i) -> const Plane& { return i < nfa ? a.planes[i] : *cut; };
+  const auto plane_b = [&](int j) -> const Plane& { return j < nfb ? b.planes[j] : *cut; };
   for (int i = 0; i < nfa; ++i)
     for (uint64_t bits = ma.face_near[i]; bits; bits &= bits - 1) {
       const int j = std::countr_zero(bits);
@@ -366,11 +398,8 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
         mb.same[j] |= uint64_t{1} << i;
       }
     }
-  Accumulator acc;
-  acc.o = o;
-  acc.sum_b = cut_a.plane != nullptr;  // S_A includes A's cut face: take -S_B
-  add_faces_small(a, cut_a, b, cut_b, ma, true, acc);
-  add_faces_small(b, cut_b, a, cut_a, mb, false, acc);
+  add_faces_small(a, b, cut, ma, cut && cut_a ? skip : 0, true, acc);
+  add_faces_small(b, a, cut, mb, cut && !cut_a ? skip : 0, false, acc);
   return finish(acc);
 }
 
@@ -504,51 +533,13 @@ Overlap intersect_cut_with(const ConvexPolyhedron& a, const ConvexPolyhedron& b,
                            const BoundingSphere& sa, const BoundingSphere& sb, bool plane_test) {
   const ConvexPolyhedron& p = cut_a ? a : b;
   const ConvexPolyhedron& q = cut_a ? b : a;
-  const size_t nv = p.vertices.size();
-  if (nv == 0) return {};
-  if (!small_enough(p, q) || !small_enough(q, p, 1))  // large bodies: the general path on the clipped body
+  if (p.vertices.empty()) return {};
+  if (!small_enough(p, q, 1) || !small_enough(q, p, 1))  // large bodies: the general path on the clipped body
     return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
-  double d[kMaxFaces];  // distances to the cut, snapped as clip does
-  const detail::CutSides sides = detail::cut_distances(p, cut, d);
-  if (!sides.any_out) return intersect_dispatch(a, b, sa, sb, plane_test, true);  // the cut removes nothing
-  if (!sides.any_in) return {};                // nothing is left
   double eps;
   Vec3 o;
   if (!prepare(a, b, sa, sb, plane_test, eps, o)) return {};  // A n B empty, so is the cut one
-  BodyCut c{&cut, d};
-  // The reference point on the cut plane, so the cut face adds nothing to
-  // the sums. Better: at the corner where the cut meets two faces of the
-  // cut body that it crosses (near the overlap, which lies at the cut):
-  // their pieces then add nothing either, and the cut body's pieces count
-  // only for volume and moment (S_A comes from the other body's pieces or
-  // is A's own), so they are skipped.
-  const int nf = static_cast<int>(p.faces.size());
-  int f1 = -1, f2 = -1;
-  double best = 0.5;  // |det| of the three unit normals: the corner must be well conditioned
-  for (int f = 0; f < nf; ++f) {
-    double mn = INFINITY, mx = -INFINITY;
-    for (int v : p.faces[f]) mn = std::min(mn, d[v]), mx = std::max(mx, d[v]);
-    if (mn >= 0.0) c.cut_off |= uint64_t{1} << f;
-    else if (mx > 0.0) c.crossing |= uint64_t{1} << f;
-  }
-  for (uint64_t i = c.crossing; i; i &= i - 1) {
-    const int fi = std::countr_zero(i);
-    const Vec3 ci = cut.normal.cross(p.planes[fi].normal);
-    for (uint64_t j = i & (i - 1); j; j &= j - 1) {
-      const int fj = std::countr_zero(j);
-      const double det = std::abs(ci.dot(p.planes[fj].normal));
-      if (det > best) best = det, f1 = fi, f2 = fj;
-    }
-  }
-  if (f1 >= 0) {
-    const Vec3 &n0 = cut.normal, &n1 = p.planes[f1].normal, &n2 = p.planes[f2].normal;
-    const double det = n0.dot(n1.cross(n2));
-    o = (cut.offset * n1.cross(n2) + p.planes[f1].offset * n2.cross(n0) + p.planes[f2].offset * n0.cross(n1)) / det;
-    c.through_o = uint64_t{1} << f1 | uint64_t{1} << f2;
-  } else {
-    o -= cut.signed_distance(o) * cut.normal;
-  }
-  return cut_a ? intersect_small(a, b, eps, o, c, {}) : intersect_small(a, b, eps, o, {}, c);
+  return intersect_small(a, b, eps, o, &cut, cut_a);
 }
 
 }  // namespace
