@@ -11,11 +11,35 @@
 
 namespace ice {
 
+namespace {
+
+// Signed distances d[0..nv) of p's vertices to the plane of a half-space
+// cut, those within 1e-12 of the position scale snapped to 0 (so no sliver
+// faces or near-duplicate vertices are made), and which sides occur.
+struct CutSides {
+  bool any_in = false, any_out = false;
+};
+CutSides cut_distances(const ConvexPolyhedron& p, const Plane& h, double* d) {
+  double scale = std::abs(h.offset);
+  for (const Vec3& v : p.vertices) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  const double eps = 1e-12 * scale;
+  CutSides s;
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+    d[i] = h.signed_distance(p.vertices[i]);
+    if (std::abs(d[i]) <= eps) d[i] = 0.0;
+    s.any_in |= d[i] < 0.0;
+    s.any_out |= d[i] > 0.0;
+  }
+  return s;
+}
+
+}  // namespace
+
 ConvexPolyhedron clip(const ConvexPolyhedron& p, const Plane& h) {
   const int nv = static_cast<int>(p.vertices.size());
   if (nv == 0) return {};
   std::vector<double> d(nv);
-  const detail::CutSides sides = detail::cut_distances(p, h, d.data());
+  const CutSides sides = cut_distances(p, h, d.data());
   if (!sides.any_out) return p;
   if (!sides.any_in) return {};
 

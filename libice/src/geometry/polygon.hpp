@@ -35,27 +35,6 @@ class PolygonScratch {
   std::vector<double> heap_dist_;
 };
 
-// Signed distances d[0..nv) of p's vertices to the plane of a half-space
-// cut, those within 1e-12 of the position scale snapped to 0 (so no sliver
-// faces or near-duplicate vertices are made), and which sides occur: the
-// one rule of clip and intersect_cut.
-struct CutSides {
-  bool any_in = false, any_out = false;
-};
-inline CutSides cut_distances(const ConvexPolyhedron& p, const Plane& h, double* d) {
-  double scale = std::abs(h.offset);
-  for (const Vec3& v : p.vertices) scale = std::max(scale, v.cwiseAbs().maxCoeff());
-  const double eps = 1e-12 * scale;
-  CutSides s;
-  for (std::size_t i = 0; i < p.vertices.size(); ++i) {
-    d[i] = h.signed_distance(p.vertices[i]);
-    if (std::abs(d[i]) <= eps) d[i] = 0.0;
-    s.any_in |= d[i] < 0.0;
-    s.any_out |= d[i] > 0.0;
-  }
-  return s;
-}
-
 // Keeps the part of the convex polygon at(0..n) with d <= 0 (d the signed
 // distances of the vertices). Vertices with d == 0 are kept, crossing points
 // are made only for strict sign changes, so t lies in (0, 1) and no NaN can
