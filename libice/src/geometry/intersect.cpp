@@ -6,10 +6,11 @@
 //
 // Two implementations that take identical decisions in the identical order
 // (so they give identical bits): a fast one for bodies of at most 64 faces
-// and 64 vertices (faces x vertices <= 1024), with per-vertex bit masks of plane sides and everything on
-// the stack, and a general one with heap tables for larger bodies.
-// intersect_cut (a crushed contact: one body blunted by a half-space) runs
-// the fast path with the cut as one more plane of its body, and no face.
+// and 64 vertices (vertices x planes <= 1024), with per-vertex bit masks of
+// plane sides and everything on the stack, and a general one with heap
+// tables for larger bodies. intersect_cut (a crushed contact: one body
+// blunted by a half-space) runs the fast path with the cut as one more plane
+// of both bodies' classification, and no face.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -150,7 +151,7 @@ struct SideMasks {
   uint64_t face_out[kMaxFaces], face_nonneg[kMaxFaces], face_near[kMaxFaces];
   uint64_t same[kMaxFaces];  // coplanar-same planes of q, per face of p
   double d[kMaxEntries + 2 * kLanes];  // d[v * stride + j], vertex-major (+ room for padded writes)
-  size_t stride = 0;         // planes of q, and q's cut plane if any
+  size_t stride = 0;         // planes of q, and the cut plane if any
 };
 
 // The planes of a body as columns (structure of arrays), so that the
@@ -159,7 +160,7 @@ struct PlaneColumns {
   const double *nx, *ny, *nz, *off;
   int n = 0;
   int lanes = 0;  // columns stored: n padded to kLanes or 2 kLanes, else n
-  // buf holds 4 x max(planes, 2 kLanes); extra (q's cut plane) goes last.
+  // buf holds 4 x max(planes, 2 kLanes); extra (the cut plane) goes last.
   void set(const ConvexPolyhedron& q, double* buf, const Plane* extra = nullptr) {
     const int nq = static_cast<int>(q.planes.size());
     n = nq + (extra ? 1 : 0);
