@@ -17,7 +17,8 @@
 # Each run lives in $(OUT)/e<elements>_s<seed>/. A run that was stopped
 # (Ctrl-C, or the machine) is continued from its checkpoint by the next
 # make; only a finished run.h5 counts as done, so partial results never
-# stand in for finished ones.
+# stand in for finished ones. A finished run is not redone when the case
+# file changes (a run costs hours): use a new OUT, or delete the run's folder.
 
 HERE    := $(dir $(lastword $(MAKEFILE_LIST)))
 OUT     ?= out/validation
@@ -43,7 +44,7 @@ runs: $(RUNS:%=%/run.h5)
 
 # A run: continued from its checkpoint when one is there, else started.
 # icesim writes run.h5.partial and renames it only when the run completes.
-$(OUT)/%/run.h5: $(CASE)
+$(OUT)/%/run.h5:
 	@mkdir -p $(@D)
 	@stem=$*; n=$${stem%_s*}; n=$${n#e}; s=$${stem##*_s}; \
 	cd $(@D) && if [ -f run.ckpt.h5 ] && [ -f run.h5.partial ]; then \
