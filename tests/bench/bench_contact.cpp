@@ -12,7 +12,9 @@
 //  - BM_NarrowOverlappingPairsOnly: the same without the rejected candidates;
 //  - BM_NarrowOverlappingCvtPile: the same on a pile of CVT prisms (the
 //    solver's ice elements) instead of boxes;
-//  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it.
+//  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it;
+//  - BM_NarrowOverlappingCvtPairsOnly, ...CvtKernelOnly: the same two for
+//    the CVT pile.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -184,14 +186,10 @@ void BM_NarrowOverlapping(benchmark::State& state) {
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
 
-// BM_NarrowOverlapping without the rejected candidates: the candidate list
-// cut to the pairs that touch (no rebuild follows: nothing moves), so the
-// time is the narrow phase and force law of overlapping pairs alone.
-void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
-  omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+// Cuts a ready pile's candidate list to the pairs that touch (no rebuild
+// follows: nothing moves), so that contact_forces times the narrow phase
+// and force law of overlapping pairs alone.
+void keep_touching_candidates(Pile& p) {
   ContactWorkspace& cw = p.w.contact;
   std::vector<ContactCandidate> kept;
   std::vector<Plane> plane;
@@ -208,6 +206,15 @@ void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
   cw.slot.assign(kept.size(), ContactSlot{});
   cw.slot_active.assign(kept.size(), 1);
   contact_forces(p.m, p.s, p.w);
+}
+
+// BM_NarrowOverlapping without the rejected candidates.
+void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  keep_touching_candidates(p);
   time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingPairsOnly)->Unit(benchmark::kMicrosecond);
@@ -224,16 +231,11 @@ void BM_NarrowOverlappingCvtPile(benchmark::State& state) {
 }
 BENCHMARK(BM_NarrowOverlappingCvtPile)->Unit(benchmark::kMicrosecond);
 
-// The geometry kernel's share of BM_NarrowOverlapping: the same touching
-// pairs (with their crushing cuts, from the pairs' history) through
-// intersect / intersect_cut alone, called as contact calls them (bounding
-// spheres given), in candidate order; items = touching pairs.
-void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
-  omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);  // the cuts made at the first call are in place
+// The geometry kernel's share: a ready pile's touching pairs (with their
+// crushing cuts, from the pairs' history) through intersect /
+// intersect_cut alone, called as contact calls them (bounding spheres
+// given), in history order; items = touching pairs.
+void time_kernel_only(benchmark::State& state, Pile& p) {
   const auto& world = p.w.contact.world;
   const auto& sphere = p.w.contact.world_sphere;  // as contact passes them
   std::vector<Plane> cut(p.s.contacts.size());
@@ -257,7 +259,39 @@ void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cut.size()));
 }
+
+// The kernel's share of BM_NarrowOverlapping.
+void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_pile(1000, -20e-6);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);  // the cuts made at the first call are in place
+  time_kernel_only(state, p);
+}
 BENCHMARK(BM_NarrowOverlappingKernelOnly)->Unit(benchmark::kMicrosecond);
+
+// The CVT pile's touching pairs alone, and the kernel's share of them.
+void BM_NarrowOverlappingCvtPairsOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_cvt_pile(1000, 2e-4);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  keep_touching_candidates(p);
+  time_overlapping_pile(state, p);
+}
+BENCHMARK(BM_NarrowOverlappingCvtPairsOnly)->Unit(benchmark::kMicrosecond);
+
+void BM_NarrowOverlappingCvtKernelOnly(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = make_cvt_pile(1000, 2e-4);
+  broad_phase(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  time_kernel_only(state, p);
+}
+BENCHMARK(BM_NarrowOverlappingCvtKernelOnly)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
