@@ -113,11 +113,18 @@ Pile make_pile(int n, double gap) {
   return p;
 }
 
-void BM_ContactStep(benchmark::State& state) {
-  omp_set_num_threads(1);
-  Pile p = make_pile(static_cast<int>(state.range(0)), -20e-6);
+// A pile after its first broad phase and two contact calls: the crushing
+// cuts the first call made are in place, as in a running case.
+Pile ready(Pile p) {
   broad_phase(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+  return p;
+}
+
+void BM_ContactStep(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Pile p = ready(make_pile(static_cast<int>(state.range(0)), -20e-6));
   const std::int64_t pairs = static_cast<std::int64_t>(p.s.contacts.size());
   for (auto _ : state) {
     broad_phase(p.m, p.s, p.w);
@@ -146,9 +153,7 @@ BENCHMARK(BM_BroadPhaseRebuild)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmar
 
 void BM_NarrowRejected(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_pile(1000, 1e-3);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);  // caches the separating planes
+  Pile p = ready(make_pile(1000, 1e-3));  // (the separating planes are cached)
   for (auto _ : state) {
     contact_forces(p.m, p.s, p.w);
     benchmark::DoNotOptimize(p.s.contacts.data());
@@ -179,9 +184,7 @@ void time_overlapping_pile(benchmark::State& state, Pile& p) {
 
 void BM_NarrowOverlapping(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  Pile p = ready(make_pile(1000, -20e-6));
   time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlapping)->Unit(benchmark::kMicrosecond);
@@ -211,9 +214,7 @@ void keep_touching_candidates(Pile& p) {
 // BM_NarrowOverlapping without the rejected candidates.
 void BM_NarrowOverlappingPairsOnly(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  Pile p = ready(make_pile(1000, -20e-6));
   keep_touching_candidates(p);
   time_overlapping_pile(state, p);
 }
@@ -223,10 +224,7 @@ BENCHMARK(BM_NarrowOverlappingPairsOnly)->Unit(benchmark::kMicrosecond);
 // touching pairs, the non-touching candidates' time included.
 void BM_NarrowOverlappingCvtPile(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_cvt_pile(1000, 2e-4);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  Pile p = ready(make_cvt_pile(1000, 2e-4));
   time_overlapping_pile(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingCvtPile)->Unit(benchmark::kMicrosecond);
@@ -263,10 +261,7 @@ void time_kernel_only(benchmark::State& state, Pile& p) {
 // The kernel's share of BM_NarrowOverlapping.
 void BM_NarrowOverlappingKernelOnly(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_pile(1000, -20e-6);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);  // the cuts made at the first call are in place
+  Pile p = ready(make_pile(1000, -20e-6));
   time_kernel_only(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingKernelOnly)->Unit(benchmark::kMicrosecond);
@@ -274,10 +269,7 @@ BENCHMARK(BM_NarrowOverlappingKernelOnly)->Unit(benchmark::kMicrosecond);
 // The CVT pile's touching pairs alone, and the kernel's share of them.
 void BM_NarrowOverlappingCvtPairsOnly(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_cvt_pile(1000, 2e-4);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  Pile p = ready(make_cvt_pile(1000, 2e-4));
   keep_touching_candidates(p);
   time_overlapping_pile(state, p);
 }
@@ -285,10 +277,7 @@ BENCHMARK(BM_NarrowOverlappingCvtPairsOnly)->Unit(benchmark::kMicrosecond);
 
 void BM_NarrowOverlappingCvtKernelOnly(benchmark::State& state) {
   omp_set_num_threads(1);
-  Pile p = make_cvt_pile(1000, 2e-4);
-  broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  Pile p = ready(make_cvt_pile(1000, 2e-4));
   time_kernel_only(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingCvtKernelOnly)->Unit(benchmark::kMicrosecond);
