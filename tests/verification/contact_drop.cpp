@@ -1,13 +1,11 @@
-// Blocks dropped onto each other must come to rest stacked. KNOWN TO FAIL
-// (tagged [!shouldfail], so the suite passes while the fault is there and
-// fails once it is fixed: then drop the tag). Four hexagonal prisms
-// (0.045 m thick, tilted +-0.15 rad) dropped 0.04-0.3 m onto a floor: the
-// upper ones crush their way through the lowest one and all end on the
-// floor. The crushing cut of a pair drifts (it is turned square to the
-// normal of the elastic overlap, which becomes a sliver), the contact area
-// and so the capped force sigma_p A collapse, and the bodies pass through
-// each other (docs/validation.md, "Known fault: crushing lets blocks pass
-// through each other").
+// Blocks dropped onto each other must come to rest stacked: four
+// hexagonal prisms (0.045 m thick, tilted +-0.15 rad) dropped 0.04-0.3 m
+// onto a floor. Before the crushing cut was re-made when the bodies overlap
+// in more than it ever crushed (contact.cpp, crush), the upper ones crushed
+// their way through the lowest and all three ended on the floor: the cut
+// drifted out of parallel with the face it pressed on, the elastic overlap
+// became a sliver, and the capped force sigma_p A collapsed
+// (docs/theory.md, "Crushing").
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -18,7 +16,7 @@
 using namespace ice;
 using namespace ice::contact_test;
 
-TEST_CASE("contact: dropped blocks come to rest stacked, not through each other", "[verification][contact][!shouldfail]") {
+TEST_CASE("contact: dropped blocks come to rest stacked, not through each other", "[verification][contact]") {
   Model m = bare_model();
   m.switches.gravity = true;
   add_structure(m, ConvexPolyhedron::box(Vec3(-2, -2, -0.2), Vec3(2, 2, 0)), "floor", StructureType::wall);

@@ -158,6 +158,7 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   const double depth = std::max(0.0, std::min(amax, bmax) - std::max(amin, bmin));
   double delta = std::min(r.excess_volume / o.area, depth);
   const int a = h.a, b = h.b;
+  Vec3 fresh_normal = r.normal_dir;  // of a new cut
   if (h.cut_body >= 0) {
     // Keep crushing along the cut's own normal while it still faces the
     // contact (within 15 degrees); a body that has turned since (a block
@@ -170,15 +171,20 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     const Mat3 R = s.orientation[cb].toRotationMatrix();
     const Vec3 now = R * h.cut_normal;
     const Vec3 want = h.cut_body == 0 ? r.normal_dir : Vec3(-r.normal_dir);
-    if (now.dot(want) > std::cos(15.0 * pi / 180.0)) {
+    const Overlap full = intersect(wa, wb);
+    // The bodies overlap in more than the cut ever crushed (the other body
+    // has got into the cut-away part: the flat drifted, and the elastic
+    // overlap is a sliver): the cut no longer says what was crushed.
+    const bool ghost = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
+    if (now.dot(want) > std::cos(15.0 * pi / 180.0) && !ghost) {
       const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
       const Vec3 p0 = x - (now.dot(x) - h.cut_offset) * now;
       h.cut_normal = R.transpose() * want;
       h.cut_offset = want.dot(p0) - delta;
       return;
     }
-    const Overlap full = intersect(wa, wb);
     if (full.empty() || !(full.area > 0.0)) return;
+    if (ghost) fresh_normal = full.area_vector_a / full.area;
     const double target = o.volume - r.excess_volume;  // sigma_p A / k_n of the elastic overlap
     delta = std::min(std::max(0.0, full.volume - target * full.area / o.area) / full.area, depth);
     h.cut_body = -1;
@@ -191,11 +197,11 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     return;  // neither can crush: the force stays capped, nothing is cut
   } else {
     double align_a = -1.0, align_b = -1.0;
-    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(r.normal_dir));
-    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(r.normal_dir));
+    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(fresh_normal));
+    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(fresh_normal));
     cut_body = align_a < align_b - 1e-9 ? 0 : 1;
   }
-  const Vec3& n = r.normal_dir;
+  const Vec3& n = fresh_normal;
   Plane world;
   if (cut_body == 1) {  // keep n.x >= t, t = b's deepest point + delta
     double tip = std::numeric_limits<double>::infinity();
