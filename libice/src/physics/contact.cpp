@@ -146,8 +146,11 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
 // body is the ice one against a structure or fixed body; between two
 // moving bodies, the one meeting the contact with an edge or corner rather
 // than a face (its face normals less aligned with the contact normal).
+// moving: the bodies moved against each other by more than a tenth of the
+// yield depth sigma_p / k_n this step (see the check for a stale cut below).
+constexpr std::int64_t kStaleCheckEvery = 16;
 void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Overlap& o,
-           const PairForce& r, ContactPair& h) {
+           const PairForce& r, bool moving, ContactPair& h) {
   // A layer excess / A thick, but never deeper than the overlap can be: the
   // overlap of the two bodies' extents along n (this guards against
   // near-degenerate first touches, where V / A means nothing).
@@ -171,12 +174,17 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     const Mat3 R = s.orientation[cb].toRotationMatrix();
     const Vec3 now = R * h.cut_normal;
     const Vec3 want = h.cut_body == 0 ? r.normal_dir : Vec3(-r.normal_dir);
-    const Overlap full = intersect(wa, wb);
     // The bodies overlap in more than the cut ever crushed (the other body
     // has got into the cut-away part: the flat drifted, and the elastic
-    // overlap is a sliver): the cut no longer says what was crushed.
+    // overlap is a sliver): the cut no longer says what was crushed. The
+    // test needs the full overlap, so it runs for pairs that move against
+    // each other, and for the others every kStaleCheckEvery-th step
+    // (spread over the steps by the pair's bodies).
+    const bool turned = now.dot(want) <= std::cos(15.0 * pi / 180.0);
+    const bool check = turned || moving || (s.step + a + b) % kStaleCheckEvery == 0;
+    const Overlap full = check ? intersect(wa, wb) : Overlap{};
     const bool ghost = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
-    if (now.dot(want) > std::cos(15.0 * pi / 180.0) && !ghost) {
+    if (!turned && !ghost) {
       const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
       const Vec3 p0 = x - (now.dot(x) - h.cut_offset) * now;
       h.cut_normal = R.transpose() * want;
@@ -250,6 +258,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   if (cw.energy_pending) book_contact_energy(m, s, cw, s.velocity, s.angular_velocity, false);
   if (!cw.built) broad_phase(m, s, w);
   const ContactCoefficients& c = cw.coeff;
+  const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
   const int n = m.body_count();
   const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
 
@@ -395,7 +404,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
-    if (slot.result.yielded) crush(m, s, wa, wb, o, slot.result, h);
+    if (slot.result.yielded) crush(m, s, wa, wb, o, slot.result, vrel.norm() * dt > 0.1 * yield_depth, h);
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
