@@ -141,6 +141,10 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
   return false;
 }
 
+// A crushing pair that does not move is checked for a stale cut every this
+// many steps.
+constexpr std::int64_t kStaleCheckEvery = 16;
+
 // Moves (or creates) the crushed body's cut plane so that the elastic
 // overlap loses the excess volume: a layer excess / A thick. The crushed
 // body is the ice one against a structure or fixed body; between two
@@ -148,7 +152,6 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
 // than a face (its face normals less aligned with the contact normal).
 // moving: the bodies moved against each other by more than a tenth of the
 // yield depth sigma_p / k_n this step (see the check for a stale cut below).
-constexpr std::int64_t kStaleCheckEvery = 16;
 void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Overlap& o,
            const PairForce& r, bool moving, ContactPair& h) {
   // A layer excess / A thick, but never deeper than the overlap can be: the
@@ -183,8 +186,8 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     const bool turned = now.dot(want) <= std::cos(15.0 * pi / 180.0);
     const bool check = turned || moving || (s.step + a + b) % kStaleCheckEvery == 0;
     const Overlap full = check ? intersect(wa, wb) : Overlap{};
-    const bool ghost = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
-    if (!turned && !ghost) {
+    const bool stale = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
+    if (!turned && !stale) {
       const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
       const Vec3 p0 = x - (now.dot(x) - h.cut_offset) * now;
       h.cut_normal = R.transpose() * want;
@@ -192,7 +195,7 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
       return;
     }
     if (full.empty() || !(full.area > 0.0)) return;
-    if (ghost) fresh_normal = full.area_vector_a / full.area;
+    if (stale) fresh_normal = full.area_vector_a / full.area;
     const double target = o.volume - r.excess_volume;  // sigma_p A / k_n of the elastic overlap
     delta = std::min(std::max(0.0, full.volume - target * full.area / o.area) / full.area, depth);
     h.cut_body = -1;
