@@ -153,7 +153,7 @@ constexpr std::int64_t kStaleCheckEvery = 16;
 // moving: the bodies moved against each other by more than a tenth of the
 // yield depth sigma_p / k_n this step (see the check for a stale cut below).
 void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Overlap& o,
-           const PairForce& r, bool moving, ContactPair& h) {
+           const BoundingSphere& sa, const BoundingSphere& sb, const PairForce& r, bool moving, ContactPair& h) {
   // A layer excess / A thick, but never deeper than the overlap can be: the
   // overlap of the two bodies' extents along n (this guards against
   // near-degenerate first touches, where V / A means nothing).
@@ -185,7 +185,7 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     // (spread over the steps by the pair's bodies).
     const bool turned = now.dot(want) <= std::cos(15.0 * pi / 180.0);
     const bool check = turned || moving || (s.step + a + b) % kStaleCheckEvery == 0;
-    const Overlap full = check ? intersect(wa, wb) : Overlap{};
+    const Overlap full = check ? intersect(wa, wb, sa, sb) : Overlap{};
     const bool stale = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
     if (!turned && !stale) {
       const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
@@ -407,7 +407,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
-    if (slot.result.yielded) crush(m, s, wa, wb, o, slot.result, vrel.norm() * dt > 0.1 * yield_depth, h);
+    if (slot.result.yielded) crush(m, s, wa, wb, o, sa, sb, slot.result, vrel.norm() * dt > 0.1 * yield_depth, h);
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
