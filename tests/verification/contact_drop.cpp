@@ -1,10 +1,11 @@
-// Blocks dropped onto each other must come to rest stacked: four
-// hexagonal prisms (0.045 m thick, tilted +-0.15 rad) dropped 0.04-0.3 m
-// onto a floor. Before the crushing cut was re-made when the bodies overlap
-// in more than it ever crushed (contact.cpp, crush), the upper ones crushed
-// their way through the lowest and all three ended on the floor: the cut
-// drifted out of parallel with the face it pressed on, the elastic overlap
-// became a sliver, and the capped force sigma_p A collapsed
+// Blocks dropped onto each other must come to rest stacked, and may not
+// crush into each other by more than the work done on them can crush:
+// hexagonal prisms (0.045 m thick, tilted) dropped 0.04-0.5 m onto a
+// floor. While the crushing cut was kept between steps and only turned and
+// moved (before session 5), it drifted out of parallel with the face it
+// pressed on, the elastic overlap became a sliver, the capped force
+// sigma_p A collapsed, and blocks sank into and through each other with
+// four times the interpenetration that the crushing work could make
 // (docs/theory.md, "Crushing").
 #include <catch2/catch.hpp>
 
@@ -16,28 +17,68 @@
 using namespace ice;
 using namespace ice::contact_test;
 
-TEST_CASE("contact: dropped blocks come to rest stacked, not through each other", "[verification][contact]") {
+namespace {
+
+constexpr double thickness = 0.045;
+
+// A floor and `blocks` hexagonal prisms above it, tilted +-tilt in turn.
+Model drop_model(int blocks, double tilt) {
   Model m = bare_model();
   m.switches.gravity = true;
   add_structure(m, ConvexPolyhedron::box(Vec3(-2, -2, -0.2), Vec3(2, 2, 0)), "floor", StructureType::wall);
-  const double h = 0.045;
   std::vector<Vec2> hex;
   for (int k = 0; k < 6; ++k) hex.push_back(0.1 * Vec2(std::cos(k * pi / 3), std::sin(k * pi / 3)));
-  const int blocks = 4;
   for (int k = 0; k < blocks; ++k) {
-    const Mat3 R = Eigen::AngleAxisd(k % 2 ? -0.15 : 0.15, Vec3(1, 0.3 * k, 0).normalized()).toRotationMatrix();
-    add_body(m, ConvexPolyhedron::prism(hex, -h / 2, h / 2).transformed(R, Vec3(0.01 * k, 0, 0.06 + 0.09 * k)),
-             m.ice_density, BodyKind::dynamic, BodyRole::ice);
+    const Mat3 R = Eigen::AngleAxisd(k % 2 ? -tilt : tilt, Vec3(1, 0.3 * k, 0).normalized()).toRotationMatrix();
+    const ConvexPolyhedron prism = ConvexPolyhedron::prism(hex, -thickness / 2, thickness / 2);
+    add_body(m, prism.transformed(R, Vec3(0.01 * k, 0, 0.06 + 0.09 * k)), m.ice_density, BodyKind::dynamic,
+             BodyRole::ice);
   }
   finalize(m);
   m.dt = recommended_time_step(m);
+  return m;
+}
+
+void check_stacked(const Model& m, const State& s) {
+  std::vector<double> z;
+  for (int i = 1; i < m.body_count(); ++i) z.push_back(s.position[i].z());
+  std::sort(z.begin(), z.end());
+  for (std::size_t k = 0; k < z.size(); ++k) INFO("resting height " << k << ": " << z[k] << " m");
+  CHECK(z[0] > 0.4 * thickness);  // the lowest block still above the floor's surface
+  for (std::size_t k = 1; k < z.size(); ++k) CHECK(z[k] - z[k - 1] > 0.5 * thickness);  // none sunk by over h / 2
+}
+
+}  // namespace
+
+TEST_CASE("contact: dropped blocks come to rest stacked, not through each other", "[verification][contact]") {
+  const Model m = drop_model(4, 0.15);
   State s = initial_state(m);
   Workspace w;
   for (int k = 0; k < 20000; ++k) step(m, s, w);  // about 1.9 s
-  std::vector<double> z;
-  for (int i = 1; i <= blocks; ++i) z.push_back(s.position[i].z());
-  std::sort(z.begin(), z.end());
-  INFO("resting heights " << z[0] << " " << z[1] << " " << z[2] << " " << z[3] << " m");
-  CHECK(z[0] > 0.4 * h);  // the lowest block still above the floor's surface
-  for (int k = 1; k < blocks; ++k) CHECK(z[k] - z[k - 1] > 0.5 * h);  // no block sunk into another by over h / 2
+  check_stacked(m, s);
+}
+
+TEST_CASE("contact: blocks crush into each other no further than the crushing work pays for",
+          "[verification][contact]") {
+  // Crushing a volume V at the cap sigma_p costs sigma_p V, so the bodies'
+  // interpenetration at rest, sigma_p sum |A cap B|, cannot exceed the
+  // crushing work the ledger booked (it is far less when blocks tip off
+  // the corners they crushed).
+  const Model m = drop_model(6, 0.3);
+  State s = initial_state(m);
+  Workspace w;
+  for (int k = 0; k < 10000; ++k) step(m, s, w);  // about 0.94 s
+  double interpenetration = 0.0;
+  for (int i = 0; i < m.body_count(); ++i)
+    for (int j = i + 1; j < m.body_count(); ++j) {
+      const ConvexPolyhedron a = m.shape[i].transformed(s.orientation[i].toRotationMatrix(), s.position[i]);
+      const ConvexPolyhedron b = m.shape[j].transformed(s.orientation[j].toRotationMatrix(), s.position[j]);
+      interpenetration += intersect(a, b).volume;
+    }
+  const double sigma_p = contact_coefficients(m).plastic_limit;
+  INFO("sigma_p x interpenetration " << sigma_p * interpenetration << " J, crushing work "
+                                     << s.energy.contact_plastic << " J");
+  CHECK(s.energy.contact_plastic > 1.0);  // the drop does crush
+  CHECK(sigma_p * interpenetration <= s.energy.contact_plastic);
+  check_stacked(m, s);
 }

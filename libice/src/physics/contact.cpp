@@ -141,95 +141,105 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
   return false;
 }
 
-// A crushing pair that does not move is checked for a stale cut every this
-// many steps.
-constexpr std::int64_t kStaleCheckEvery = 16;
-
-// Moves (or creates) the crushed body's cut plane so that the elastic
-// overlap loses the excess volume: a layer excess / A thick. The crushed
-// body is the ice one against a structure or fixed body; between two
-// moving bodies, the one meeting the contact with an edge or corner rather
-// than a face (its face normals less aligned with the contact normal).
-// moving: the bodies moved against each other by more than a tenth of the
-// yield depth sigma_p / k_n this step (see the check for a stale cut below).
-void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Overlap& o,
-           const BoundingSphere& sa, const BoundingSphere& sb, const PairForce& r, bool moving, ContactPair& h) {
-  // A layer excess / A thick, but never deeper than the overlap can be: the
-  // overlap of the two bodies' extents along n (this guards against
-  // near-degenerate first touches, where V / A means nothing).
-  const Vec3& nn = r.normal_dir;
-  double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
-  for (const Vec3& v : wa.vertices) amin = std::min(amin, nn.dot(v)), amax = std::max(amax, nn.dot(v));
-  for (const Vec3& v : wb.vertices) bmin = std::min(bmin, nn.dot(v)), bmax = std::max(bmax, nn.dot(v));
-  const double depth = std::max(0.0, std::min(amax, bmax) - std::max(amin, bmin));
-  double delta = std::min(r.excess_volume / o.area, depth);
+// Cuts the crushed body square to the contact normal n at the depth where
+// the elastic overlap left is at the plastic cap, k_n V_e = sigma_p A_e:
+// the crushed flat is formed by what presses on it. The cut is made afresh
+// on every crushing step from the bodies' full overlap (so it never keeps a
+// flat that has drifted out of parallel with the face pressing on it, whose
+// elastic overlap would be a sliver with a collapsed cap sigma_p A_e). The
+// crushed body is the ice one against a structure or fixed body; between
+// two moving bodies the one that had the cut, else the one meeting the
+// contact with an edge or corner rather than a face (its face normals less
+// aligned with n).
+// Depth: along u (from the crushed body C into the other body O) the cut
+// keeps u.x <= lo + tau, lo where the two bodies' extents along u start to
+// overlap. g(tau) = V_e(tau) - y A_e(tau), y = sigma_p / k_n, is negative for
+// a thin kept layer and positive with no cut; its root is found from the
+// full overlap (tau = D y A / V: exact for every overlap that grows as a
+// power of the depth from lo: a slab, a wedge, a corner) and refined by
+// regula falsi where it is not.
+void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb,
+           const BoundingSphere& sa, const BoundingSphere& sb, double yield_depth, ContactPair& h) {
+  const Overlap full = intersect(wa, wb, sa, sb);
+  if (full.empty() || !(full.area > 0.0)) return;
+  const Vec3 n = full.area_vector_a / full.area;  // from A into B
   const int a = h.a, b = h.b;
-  Vec3 fresh_normal = r.normal_dir;  // of a new cut
-  if (h.cut_body >= 0) {
-    // Keep crushing along the cut's own normal while it still faces the
-    // contact (within 15 degrees); a body that has turned since (a block
-    // tipping over onto a face) gets a fresh cut across the current
-    // normal, sized from the full overlap, and the old one is forgotten.
-    // Within that, the cut is turned square to the current normal about
-    // its point nearest the overlap centroid, so the crushed flat stays
-    // parallel to what it is pressed against, then moved by delta.
-    const int cb = h.cut_body == 0 ? a : b;
-    const Mat3 R = s.orientation[cb].toRotationMatrix();
-    const Vec3 now = R * h.cut_normal;
-    const Vec3 want = h.cut_body == 0 ? r.normal_dir : Vec3(-r.normal_dir);
-    // The bodies overlap in more than the cut ever crushed (the other body
-    // has got into the cut-away part: the flat drifted, and the elastic
-    // overlap is a sliver): the cut no longer says what was crushed. The
-    // test needs the full overlap, so it runs for pairs that move against
-    // each other, and for the others every kStaleCheckEvery-th step
-    // (spread over the steps by the pair's bodies).
-    const bool turned = now.dot(want) <= std::cos(15.0 * pi / 180.0);
-    const bool check = turned || moving || (s.step + a + b) % kStaleCheckEvery == 0;
-    const Overlap full = check ? intersect(wa, wb, sa, sb) : Overlap{};
-    const bool stale = !full.empty() && full.volume - o.volume > 2.0 * h.plastic_volume;
-    if (!turned && !stale) {
-      const Vec3 x = o.centroid - s.position[cb];  // body-centred world frame
-      const Vec3 p0 = x - (now.dot(x) - h.cut_offset) * now;
-      h.cut_normal = R.transpose() * want;
-      h.cut_offset = want.dot(p0) - delta;
-      return;
-    }
-    if (full.empty() || !(full.area > 0.0)) return;
-    if (stale) fresh_normal = full.area_vector_a / full.area;
-    const double target = o.volume - r.excess_volume;  // sigma_p A / k_n of the elastic overlap
-    delta = std::min(std::max(0.0, full.volume - target * full.area / o.area) / full.area, depth);
-    h.cut_body = -1;
-  }
   auto crushable = [&](int i) { return m.kind[i] != BodyKind::fixed && m.role[i] != BodyRole::structure; };
-  int cut_body;
+  int cut_body = h.cut_body;
   if (crushable(a) != crushable(b)) {
     cut_body = crushable(a) ? 0 : 1;
   } else if (!crushable(a)) {
     return;  // neither can crush: the force stays capped, nothing is cut
-  } else {
+  } else if (cut_body < 0) {
     double align_a = -1.0, align_b = -1.0;
-    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(fresh_normal));
-    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(fresh_normal));
+    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(n));
+    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(n));
     cut_body = align_a < align_b - 1e-9 ? 0 : 1;
   }
-  const Vec3& n = fresh_normal;
-  Plane world;
-  if (cut_body == 1) {  // keep n.x >= t, t = b's deepest point + delta
-    double tip = std::numeric_limits<double>::infinity();
-    for (const Vec3& v : wb.vertices) tip = std::min(tip, n.dot(v));
-    world.normal = -n;
-    world.offset = -(tip + delta);
-  } else {  // keep n.x <= t, t = a's deepest point - delta
-    double tip = -std::numeric_limits<double>::infinity();
-    for (const Vec3& v : wa.vertices) tip = std::max(tip, n.dot(v));
-    world.normal = n;
-    world.offset = tip - delta;
+  const ConvexPolyhedron& crushed = cut_body == 0 ? wa : wb;
+  const ConvexPolyhedron& other = cut_body == 0 ? wb : wa;
+  // The flat is cut parallel to the other body's face that presses on it
+  // (the one facing the crushed body, within 20 degrees of n): with the
+  // cap's yield depth y ~ 25 um, a flat tilted by as little as 1e-3 rad to
+  // the face would leave only a sliver of it in contact. (n itself leans
+  // off the face where the bodies overlap deeply, through the side faces in
+  // the overlap.) A body meeting it with an edge or a corner is crushed
+  // square to n.
+  Vec3 u = cut_body == 0 ? n : Vec3(-n);
+  const Plane* facing = nullptr;
+  for (const Plane& p : other.planes)
+    if (!facing || p.normal.dot(u) < facing->normal.dot(u)) facing = &p;
+  if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0)) u = -facing->normal;
+  double cmin = std::numeric_limits<double>::infinity(), cmax = -cmin, omin = cmin, omax = -cmin;
+  for (const Vec3& v : crushed.vertices) cmin = std::min(cmin, u.dot(v)), cmax = std::max(cmax, u.dot(v));
+  for (const Vec3& v : other.vertices) omin = std::min(omin, u.dot(v)), omax = std::max(omax, u.dot(v));
+  const double lo = std::max(cmin, omin), depth = std::min(cmax, omax) - lo;
+  if (!(depth > 0.0)) return;
+  const double y = yield_depth;
+  Plane cut;
+  cut.normal = u;
+  auto kept = [&](double tau) {
+    cut.offset = lo + tau;
+    return intersect_cut(wa, wb, cut, cut_body == 0, sa, sb);
+  };
+  // Bracket: g <= 0 at t_lo (or nothing kept there), g > 0 at t_hi.
+  double t_lo = 0.0, g_lo = -y * full.area;
+  double t_hi = depth, g_hi = full.volume - y * full.area;
+  if (!(g_hi > 0.0)) return;  // the full overlap is within the cap: nothing to crush
+  bool lo_keeps = false;      // the overlap kept at t_lo is not empty
+  int last_side = 0;
+  double tau = std::clamp(depth * y * full.area / full.volume, 0.0, depth);
+  constexpr int max_probes = 8;
+  for (int probe = 1;; ++probe) {
+    const Overlap e = kept(tau);
+    const bool nothing = e.empty() || !(e.area > 0.0);
+    const double g = nothing ? 0.0 : e.volume - y * e.area;
+    // Done when the elastic layer is at the cap or up to a quarter below it.
+    if (!nothing && g <= 0.0 && g >= -0.25 * y * e.area) break;
+    const int side = nothing || g <= 0.0 ? -1 : 1;
+    if (side < 0) {
+      t_lo = tau, lo_keeps = !nothing;
+      if (!nothing) g_lo = g;
+      if (last_side < 0) g_hi *= 0.5;  // Illinois: do not creep from one side
+    } else {
+      t_hi = tau, g_hi = g;
+      if (last_side > 0) g_lo *= 0.5;
+    }
+    last_side = side;
+    if (probe == max_probes) {
+      // The side that keeps an elastic overlap: below the cap if there is
+      // one, else above it (crushed again next step).
+      cut.offset = lo + (lo_keeps ? t_lo : t_hi);
+      break;
+    }
+    tau = t_lo + (t_hi - t_lo) * (-g_lo) / (g_hi - g_lo);  // regula falsi
+    if (!(tau > t_lo && tau < t_hi)) tau = 0.5 * (t_lo + t_hi);
   }
   const int cb = cut_body == 0 ? a : b;
   const Mat3 R = s.orientation[cb].toRotationMatrix();
   h.cut_body = static_cast<std::int8_t>(cut_body);
-  h.cut_normal = R.transpose() * world.normal;
-  h.cut_offset = world.offset - world.normal.dot(s.position[cb]);
+  h.cut_normal = R.transpose() * cut.normal;
+  h.cut_offset = cut.offset - cut.normal.dot(s.position[cb]);
 }
 
 // The kind of contact a candidate is likely to be, for grouping: its
@@ -407,7 +417,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
-    if (slot.result.yielded) crush(m, s, wa, wb, o, sa, sb, slot.result, vrel.norm() * dt > 0.1 * yield_depth, h);
+    if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, yield_depth, h);
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
