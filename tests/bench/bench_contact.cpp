@@ -14,7 +14,10 @@
 //    solver's ice elements) instead of boxes;
 //  - BM_NarrowOverlappingKernelOnly: the geometry kernel's part of it;
 //  - BM_NarrowOverlappingCvtPairsOnly, ...CvtKernelOnly: the same two for
-//    the CVT pile.
+//    the CVT pile;
+//  - BM_NarrowSettledRubblePairsOnly, ...KernelOnly: the same two for a pile
+//    of 1 000 CVT elements dropped into a box and settled by the solver
+//    (about a minute to build, once per process).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -80,6 +83,66 @@ Pile make_cvt_pile(int n, double grow) {
   p.s = initial_state(m);
   p.w.resize(m);
   return p;
+}
+
+// A rubble pile settled by the solver: four layers of a CVT tessellation of
+// 250 cells (0.2 m ice elements, 0.045 m thick), spread apart by 1.2 in
+// plan, each layer shifted by up to 0.1 m, each block turned at random
+// about the vertical and tilted by up to 0.15 rad, dropped from 0.06-0.33 m
+// into a box with a fixed floor and walls, and run for 2.5 s (water off):
+// at the end the fastest block moves at about 6 mm/s. (Ten stacked layers
+// of 100 cells kept toppling for over 4 s.) Built once per process (about
+// a minute of wall time on two cores) and copied to each benchmark.
+const Pile& settled_rubble() {
+  static const Pile pile = [] {
+    Pile p;
+    Model& m = p.m;
+    m.switches.water = false;
+    const int layers = 4, per_layer = 250;
+    const double seconds = 2.5;
+    const double h = 0.045, side = 0.2 * std::sqrt(static_cast<double>(per_layer)), spread = 1.2;
+    ice::MeshOptions o;
+    o.thickness = h;
+    o.elements = per_layer;
+    o.seed = 1;
+    const ice::SheetMesh mesh = ice::make_sheet_mesh(ice::rect_outline(side, side), o);  // y in [-side/2, side/2]
+    const double lo = -0.15, hi = spread * side + 0.15;
+    auto wall = [&](const Vec3& a, const Vec3& b, const char* name) {
+      const int i = add_body(m, ConvexPolyhedron::box(a, b), 1.0, BodyKind::fixed, BodyRole::structure);
+      m.structures.push_back(Structure{name, StructureType::wall, {i}, 1.0});
+      m.structure_of[i] = static_cast<int>(m.structures.size()) - 1;
+    };
+    wall(Vec3(lo - 0.2, lo - 0.2, -0.2), Vec3(hi + 0.2, hi + 0.2, 0), "floor");
+    wall(Vec3(lo - 0.2, lo - 0.2, 0), Vec3(lo, hi + 0.2, 1.5), "wall x-");
+    wall(Vec3(hi, lo - 0.2, 0), Vec3(hi + 0.2, hi + 0.2, 1.5), "wall x+");
+    wall(Vec3(lo, lo - 0.2, 0), Vec3(hi, lo, 1.5), "wall y-");
+    wall(Vec3(lo, hi, 0), Vec3(hi, hi + 0.2, 1.5), "wall y+");
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < layers; ++k) {
+      const Vec2 shift(0.1 * u(rng), 0.1 * u(rng));
+      for (const auto& plan : mesh.cells) {
+        Vec2 c = Vec2::Zero();
+        for (const Vec2& v : plan) c += v;
+        c /= static_cast<double>(plan.size());
+        const ConvexPolyhedron b = ConvexPolyhedron::prism(plan, -h / 2, h / 2);
+        const Mat3 R = (Eigen::AngleAxisd(pi * u(rng), Vec3::UnitZ()) *
+                        Eigen::AngleAxisd(0.15 * u(rng), Vec3(u(rng), u(rng), 0).normalized()))
+                           .toRotationMatrix();
+        const Vec2 at = spread * (c + shift + Vec2(0.0, side / 2));
+        add_body(m, b.transformed(Mat3::Identity(), -Vec3(c.x(), c.y(), 0)).transformed(R, Vec3(at.x(), at.y(), 0.06 + k * 0.09)),
+                 m.ice_density, BodyKind::dynamic, BodyRole::ice);
+      }
+    }
+    finalize(m);
+    m.dt = recommended_time_step(m);
+    p.s = initial_state(m);
+    omp_set_num_threads(omp_get_num_procs());
+    const auto steps = static_cast<std::int64_t>(seconds / m.dt);
+    for (std::int64_t k = 0; k < steps; ++k) step(m, p.s, p.w);
+    return p;
+  }();
+  return pile;
 }
 
 Pile make_pile(int n, double gap) {
@@ -281,6 +344,25 @@ void BM_NarrowOverlappingCvtKernelOnly(benchmark::State& state) {
   time_kernel_only(state, p);
 }
 BENCHMARK(BM_NarrowOverlappingCvtKernelOnly)->Unit(benchmark::kMicrosecond);
+
+// The settled rubble pile's touching pairs alone (the benchmark),
+// and the kernel's share of them.
+void BM_NarrowSettledRubblePairsOnly(benchmark::State& state) {
+  Pile p = settled_rubble();
+  omp_set_num_threads(1);
+  p = ready(std::move(p));
+  keep_touching_candidates(p);
+  time_overlapping_pile(state, p);
+}
+BENCHMARK(BM_NarrowSettledRubblePairsOnly)->Unit(benchmark::kMicrosecond);
+
+void BM_NarrowSettledRubbleKernelOnly(benchmark::State& state) {
+  Pile p = settled_rubble();
+  omp_set_num_threads(1);
+  p = ready(std::move(p));
+  time_kernel_only(state, p);
+}
+BENCHMARK(BM_NarrowSettledRubbleKernelOnly)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
