@@ -148,9 +148,8 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
 // flat that has drifted out of parallel with the face pressing on it, whose
 // elastic overlap would be a sliver with a collapsed cap sigma_p A_e). The
 // crushed body is the ice one against a structure or fixed body; between
-// two moving bodies the one that had the cut, else the one meeting the
-// contact with an edge or corner rather than a face (its face normals less
-// aligned with n).
+// two moving bodies the one meeting the contact with an edge or corner
+// rather than a face (its face normals less aligned with n).
 // Depth: along u (from the crushed body C into the other body O) the cut
 // keeps u.x <= lo + tau, lo where the two bodies' extents along u start to
 // overlap. g(tau) = V_e(tau) - y A_e(tau), y = sigma_p / k_n, is negative for
@@ -165,16 +164,26 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   const Vec3 n = full.area_vector_a / full.area;  // from A into B
   const int a = h.a, b = h.b;
   auto crushable = [&](int i) { return m.kind[i] != BodyKind::fixed && m.role[i] != BodyRole::structure; };
-  int cut_body = h.cut_body;
+  int cut_body;
   if (crushable(a) != crushable(b)) {
     cut_body = crushable(a) ? 0 : 1;
   } else if (!crushable(a)) {
     return;  // neither can crush: the force stays capped, nothing is cut
-  } else if (cut_body < 0) {
+  } else {
+    // Each step anew (a block that tips over may now press with a face),
+    // but the body that has the cut keeps it unless the other is clearly
+    // the one meeting the contact with an edge (no flipping on near-ties).
     double align_a = -1.0, align_b = -1.0;
     for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(n));
     for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(n));
-    cut_body = align_a < align_b - 1e-9 ? 0 : 1;
+    constexpr double keep = 0.01;
+    if (h.cut_body == 0 && align_a < align_b + keep) {
+      cut_body = 0;
+    } else if (h.cut_body == 1 && align_b < align_a + keep) {
+      cut_body = 1;
+    } else {
+      cut_body = align_a < align_b - 1e-9 ? 0 : 1;
+    }
   }
   const ConvexPolyhedron& crushed = cut_body == 0 ? wa : wb;
   const ConvexPolyhedron& other = cut_body == 0 ? wb : wa;
@@ -206,10 +215,10 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   double t_lo = 0.0, g_lo = -y * full.area;
   double t_hi = depth, g_hi = full.volume - y * full.area;
   if (!(g_hi > 0.0)) return;  // the full overlap is within the cap: nothing to crush
-  bool lo_keeps = false;      // the overlap kept at t_lo is not empty
+  bool lo_keeps = false;      // the overlap kept at t_lo is not empty (g_lo is real)
   int last_side = 0;
   double tau = std::clamp(depth * y * full.area / full.volume, 0.0, depth);
-  constexpr int max_probes = 8;
+  constexpr int max_probes = 16;
   for (int probe = 1;; ++probe) {
     const Overlap e = kept(tau);
     const bool nothing = e.empty() || !(e.area > 0.0);
@@ -218,22 +227,27 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     if (!nothing && g <= 0.0 && g >= -0.25 * y * e.area) break;
     const int side = nothing || g <= 0.0 ? -1 : 1;
     if (side < 0) {
-      t_lo = tau, lo_keeps = !nothing;
-      if (!nothing) g_lo = g;
-      if (last_side < 0) g_hi *= 0.5;  // Illinois: do not creep from one side
+      t_lo = tau;
+      if (!nothing) g_lo = g, lo_keeps = true;
     } else {
       t_hi = tau, g_hi = g;
-      if (last_side > 0) g_lo *= 0.5;
     }
-    last_side = side;
     if (probe == max_probes) {
       // The side that keeps an elastic overlap: below the cap if there is
       // one, else above it (crushed again next step).
       cut.offset = lo + (lo_keeps ? t_lo : t_hi);
       break;
     }
-    tau = t_lo + (t_hi - t_lo) * (-g_lo) / (g_hi - g_lo);  // regula falsi
-    if (!(tau > t_lo && tau < t_hi)) tau = 0.5 * (t_lo + t_hi);
+    if (!lo_keeps) {
+      // Nothing kept yet below the root (the overlap starts above lo, where
+      // the bodies' extents along u start to overlap): bisect.
+      tau = 0.5 * (t_lo + t_hi);
+    } else {
+      if (side == last_side) (side < 0 ? g_hi : g_lo) *= 0.5;  // Illinois: do not creep from one side
+      tau = t_lo + (t_hi - t_lo) * (-g_lo) / (g_hi - g_lo);     // regula falsi
+      if (!(tau > t_lo && tau < t_hi)) tau = 0.5 * (t_lo + t_hi);
+    }
+    last_side = side;
   }
   const int cb = cut_body == 0 ? a : b;
   const Mat3 R = s.orientation[cb].toRotationMatrix();
