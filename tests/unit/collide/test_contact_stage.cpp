@@ -254,3 +254,57 @@ TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apar
   CHECK(s.contacts.empty());
   CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
 }
+
+TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the overlap starts") {
+  // A long fixed beam (2 x 0.1 x 0.1 m, turned 45 degrees about its axis so
+  // that an edge points down, then sloped by 5-15 degrees) pressed 2-10 mm
+  // into the top of a 0.2 x 0.2 x 0.045 m ice block. The beam's lowest
+  // point is far off the block, so along the cut's normal the overlap
+  // starts well above where the two bodies' extents start to overlap.
+  // After the call that crushes, the same positions again must find the
+  // pair in contact at 75-100 % of its cap k_n V_e = sigma_p A_e, not
+  // crushing: the cut went to the root of V_e - y A_e. (Regula falsi from
+  // where the extents meet did not reach it in 8 probes: the cut removed
+  // nothing and the pair crushed on every step without a record.)
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    Model m;
+    State s;
+    const ConvexPolyhedron block = ConvexPolyhedron::box(Vec3(-0.1, -0.1, -0.0225), Vec3(0.1, 0.1, 0.0225));
+    put_body(m, s, block, 930, BodyKind::dynamic, BodyRole::ice);
+    const double slope = (5.0 + 10.0 * u(rng)) * pi / 180.0, turn = 2.0 * pi * u(rng);
+    const double depth = 0.002 + 0.008 * u(rng);
+    const Mat3 R = (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * Eigen::AngleAxisd(slope, Vec3::UnitY()) *
+                    Eigen::AngleAxisd(pi / 4, Vec3::UnitX()))
+                       .toRotationMatrix();
+    // The beam's lower edge runs along x through the origin of its frame,
+    // sloping down towards +x: it passes depth below the block's top at the
+    // block's centre and leaves it far below at its far end.
+    const double half = 0.1 / std::sqrt(2.0);
+    const ConvexPolyhedron beam = ConvexPolyhedron::box(Vec3(-0.5, -0.05, -0.05), Vec3(1.5, 0.05, 0.05))
+                                      .transformed(R, Vec3(0, 0, 0.0225 - depth) + R * Vec3(0, 0, half));
+    m.structures.push_back(Structure{"beam", StructureType::wall, {}, 1.0});
+    m.structures[0].bodies.push_back(put_body(m, s, beam, 0.0, BodyKind::fixed, BodyRole::structure, 0));
+    m.dt = 1e-5;
+    m.beam_material.youngs_modulus = 70e6;
+    m.ice_thickness = 0.045;
+    Workspace w;
+    size_workspace(m, w);
+    broad_phase(m, s, w);
+    contact_forces(m, s, w);
+    INFO("trial " << trial << ": slope " << slope << " rad, depth " << depth << " m");
+    REQUIRE(s.contacts.size() == 1);
+    REQUIRE(w.contact.slot[0].result.yielded);
+    contact_forces(m, s, w);
+    REQUIRE(s.contacts.size() == 1);
+    const ContactCoefficients c = contact_coefficients(m);
+    const ContactPair& h = s.contacts[0];
+    CHECK(h.cut_body == 0);  // the ice block
+    CHECK_FALSE(w.contact.slot[0].result.yielded);
+    REQUIRE(h.previous_area > 0.0);
+    const double share = c.normal_stiffness * h.previous_volume / (c.plastic_limit * h.previous_area);
+    CHECK(share >= 0.75 - 1e-9);
+    CHECK(share <= 1.0 + 1e-9);
+  }
+}
