@@ -141,81 +141,51 @@ bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron
   return false;
 }
 
-// Cuts the crushed body square to the contact normal n at the depth where
-// the elastic overlap left is at the plastic cap, k_n V_e = sigma_p A_e:
-// the crushed flat is formed by what presses on it. The cut is made afresh
-// on every crushing step from the bodies' full overlap (so it never keeps a
-// flat that has drifted out of parallel with the face pressing on it, whose
-// elastic overlap would be a sliver with a collapsed cap sigma_p A_e). The
-// crushed body is the ice one against a structure or fixed body; between
-// two moving bodies the one meeting the contact with an edge or corner
-// rather than a face (its face normals less aligned with n).
-// Depth: along u (from the crushed body C into the other body O) the cut
-// keeps u.x <= lo + tau, lo where the two bodies' extents along u start to
-// overlap. g(tau) = V_e(tau) - y A_e(tau), y = sigma_p / k_n, is negative for
-// a thin kept layer and positive with no cut; its root is found from the
-// full overlap (tau = D y A / V: exact for every overlap that grows as a
-// power of the depth from lo: a slab, a wedge, a corner) and refined by
-// regula falsi where it is not.
-void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb,
-           const BoundingSphere& sa, const BoundingSphere& sb, double yield_depth, ContactPair& h) {
-  const Overlap full = intersect(wa, wb, sa, sb);
-  if (full.empty() || !(full.area > 0.0)) return;
-  const Vec3 n = full.area_vector_a / full.area;  // from A into B
-  const int a = h.a, b = h.b;
+// The body to crush (0: a, 1: b, -1: neither can): the ice one against a
+// structure or fixed body; between two moving bodies the one meeting the
+// contact with an edge or corner rather than a face (its face normals less
+// aligned with n, from a into b). Chosen anew on every crushing step (a
+// block that tips over may now press with a face), but the body that has
+// the cut keeps it unless the other is clearly the one meeting the contact
+// with an edge (no flipping on near-ties).
+int crushed_body(const Model& m, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const Vec3& n,
+                 const ContactPair& h) {
   auto crushable = [&](int i) { return m.kind[i] != BodyKind::fixed && m.role[i] != BodyRole::structure; };
-  int cut_body;
-  if (crushable(a) != crushable(b)) {
-    cut_body = crushable(a) ? 0 : 1;
-  } else if (!crushable(a)) {
-    return;  // neither can crush: the force stays capped, nothing is cut
-  } else {
-    // Each step anew (a block that tips over may now press with a face),
-    // but the body that has the cut keeps it unless the other is clearly
-    // the one meeting the contact with an edge (no flipping on near-ties).
-    double align_a = -1.0, align_b = -1.0;
-    for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(n));
-    for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(n));
-    constexpr double keep = 0.01;
-    if (h.cut_body == 0 && align_a < align_b + keep) {
-      cut_body = 0;
-    } else if (h.cut_body == 1 && align_b < align_a + keep) {
-      cut_body = 1;
-    } else {
-      cut_body = align_a < align_b - 1e-9 ? 0 : 1;
-    }
-  }
-  const ConvexPolyhedron& crushed = cut_body == 0 ? wa : wb;
-  const ConvexPolyhedron& other = cut_body == 0 ? wb : wa;
-  // The flat is cut parallel to the other body's face that presses on it
-  // (the one facing the crushed body, within 20 degrees of n): with the
-  // cap's yield depth y ~ 25 um, a flat tilted by as little as 1e-3 rad to
-  // the face would leave only a sliver of it in contact. (n itself leans
-  // off the face where the bodies overlap deeply, through the side faces in
-  // the overlap.) A body meeting it with an edge or a corner is crushed
-  // square to n.
-  Vec3 u = cut_body == 0 ? n : Vec3(-n);
-  const Plane* facing = nullptr;
-  for (const Plane& p : other.planes)
-    if (!facing || p.normal.dot(u) < facing->normal.dot(u)) facing = &p;
-  if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0)) u = -facing->normal;
-  double cmin = std::numeric_limits<double>::infinity(), cmax = -cmin, omin = cmin, omax = -cmin;
-  for (const Vec3& v : crushed.vertices) cmin = std::min(cmin, u.dot(v)), cmax = std::max(cmax, u.dot(v));
-  for (const Vec3& v : other.vertices) omin = std::min(omin, u.dot(v)), omax = std::max(omax, u.dot(v));
-  const double lo = std::max(cmin, omin), depth = std::min(cmax, omax) - lo;
-  if (!(depth > 0.0)) return;
-  const double y = yield_depth;
+  if (crushable(h.a) != crushable(h.b)) return crushable(h.a) ? 0 : 1;
+  if (!crushable(h.a)) return -1;
+  double align_a = -1.0, align_b = -1.0;
+  for (const Plane& p : wa.planes) align_a = std::max(align_a, p.normal.dot(n));
+  for (const Plane& p : wb.planes) align_b = std::max(align_b, -p.normal.dot(n));
+  constexpr double keep = 0.01;
+  if (h.cut_body == 0 && align_a < align_b + keep) return 0;
+  if (h.cut_body == 1 && align_b < align_a + keep) return 1;
+  return align_a < align_b - 1e-9 ? 0 : 1;
+}
+
+// The cut u.x <= lo + tau of the crushed body (cut_a: body a) at the depth
+// where the elastic overlap left is at the plastic cap, V_e = y A_e
+// (y = sigma_p / k_n); lo is where the two bodies' extents along u start to
+// overlap, depth how far they overlap, full their whole overlap.
+// g(tau) = V_e(tau) - y A_e(tau) is negative for a thin kept layer and
+// positive with no cut. First guess tau = depth y A / V from the full
+// overlap: exact for every overlap that grows as a power of the depth from
+// lo (a slab, a wedge, a corner: V ~ tau^p gives tau = p y). Then the root
+// is bracketed: bisection while nothing is kept below it (the overlap can
+// start well above lo, where a tilted body's corner meets the other), then
+// regula falsi (Illinois). Accepted with V_e at 75-100 % of the cap.
+Plane cut_at_cap(const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const BoundingSphere& sa,
+                 const BoundingSphere& sb, bool cut_a, const Vec3& u, double lo, double depth, double y,
+                 const Overlap& full) {
   Plane cut;
   cut.normal = u;
   auto kept = [&](double tau) {
     cut.offset = lo + tau;
-    return intersect_cut(wa, wb, cut, cut_body == 0, sa, sb);
+    return intersect_cut(wa, wb, cut, cut_a, sa, sb);
   };
   // Bracket: g <= 0 at t_lo (or nothing kept there), g > 0 at t_hi.
   double t_lo = 0.0, g_lo = -y * full.area;
   double t_hi = depth, g_hi = full.volume - y * full.area;
-  if (!(g_hi > 0.0)) return;  // the full overlap is within the cap: nothing to crush
-  bool lo_keeps = false;      // the overlap kept at t_lo is not empty (g_lo is real)
+  bool lo_keeps = false;  // the overlap kept at t_lo is not empty (g_lo is real)
   int last_side = 0;
   double tau = std::clamp(depth * y * full.area / full.volume, 0.0, depth);
   constexpr int max_probes = 16;
@@ -223,8 +193,7 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     const Overlap e = kept(tau);
     const bool nothing = e.empty() || !(e.area > 0.0);
     const double g = nothing ? 0.0 : e.volume - y * e.area;
-    // Done when the elastic layer is at the cap or up to a quarter below it.
-    if (!nothing && g <= 0.0 && g >= -0.25 * y * e.area) break;
+    if (!nothing && g <= 0.0 && g >= -0.25 * y * e.area) return cut;
     const int side = nothing || g <= 0.0 ? -1 : 1;
     if (side < 0) {
       t_lo = tau;
@@ -236,11 +205,9 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
       // The side that keeps an elastic overlap: below the cap if there is
       // one, else above it (crushed again next step).
       cut.offset = lo + (lo_keeps ? t_lo : t_hi);
-      break;
+      return cut;
     }
     if (!lo_keeps) {
-      // Nothing kept yet below the root (the overlap starts above lo, where
-      // the bodies' extents along u start to overlap): bisect.
       tau = 0.5 * (t_lo + t_hi);
     } else {
       if (side == last_side) (side < 0 ? g_hi : g_lo) *= 0.5;  // Illinois: do not creep from one side
@@ -249,7 +216,42 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
     }
     last_side = side;
   }
-  const int cb = cut_body == 0 ? a : b;
+}
+
+// Cuts the crushed body at the depth where the elastic overlap left is at
+// the plastic cap (cut_at_cap), made afresh on every crushing step from the
+// bodies' full overlap: the crushed flat is formed by what presses on it,
+// and never keeps a flat that has drifted out of parallel with the face
+// pressing on it (whose elastic overlap would be a sliver, its cap
+// sigma_p A_e collapsed).
+void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb,
+           const BoundingSphere& sa, const BoundingSphere& sb, double yield_depth, ContactPair& h) {
+  const Overlap full = intersect(wa, wb, sa, sb);
+  if (full.empty() || !(full.area > 0.0) || !(full.volume > yield_depth * full.area)) return;
+  const Vec3 n = full.area_vector_a / full.area;  // from A into B
+  const int cut_body = crushed_body(m, wa, wb, n, h);
+  if (cut_body < 0) return;  // neither can crush: the force stays capped, nothing is cut
+  const ConvexPolyhedron& crushed = cut_body == 0 ? wa : wb;
+  const ConvexPolyhedron& other = cut_body == 0 ? wb : wa;
+  // The flat is cut parallel to the other body's face that presses on it
+  // (the one facing the crushed body, within 20 degrees of n): with the
+  // cap's yield depth y ~ 25 um, a flat tilted by as little as 1e-3 rad to
+  // the face would leave only a sliver of it in contact. (n itself leans
+  // off the face where the bodies overlap deeply, through the side faces in
+  // the overlap.) A body meeting it with an edge or a corner is crushed
+  // square to n.
+  Vec3 u = cut_body == 0 ? n : Vec3(-n);  // from the crushed body into the other
+  const Plane* facing = nullptr;
+  for (const Plane& p : other.planes)
+    if (!facing || p.normal.dot(u) < facing->normal.dot(u)) facing = &p;
+  if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0)) u = -facing->normal;
+  double cmin = std::numeric_limits<double>::infinity(), cmax = -cmin, omin = cmin, omax = -cmin;
+  for (const Vec3& v : crushed.vertices) cmin = std::min(cmin, u.dot(v)), cmax = std::max(cmax, u.dot(v));
+  for (const Vec3& v : other.vertices) omin = std::min(omin, u.dot(v)), omax = std::max(omax, u.dot(v));
+  const double lo = std::max(cmin, omin), depth = std::min(cmax, omax) - lo;
+  if (!(depth > 0.0)) return;
+  const Plane cut = cut_at_cap(wa, wb, sa, sb, cut_body == 0, u, lo, depth, yield_depth, full);
+  const int cb = cut_body == 0 ? h.a : h.b;
   const Mat3 R = s.orientation[cb].toRotationMatrix();
   h.cut_body = static_cast<std::int8_t>(cut_body);
   h.cut_normal = R.transpose() * cut.normal;
