@@ -116,6 +116,16 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 // (with the spheres given: as intersect above)
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb);
+// When the cut overlap is empty, whether A and B without the cut overlap,
+// where the cut pass shows it for free: `overlapping` (a vertex of one lies
+// inside the other by over 1e6 x the coplanarity tolerance, about 10 um:
+// intersect(a, b) is certainly not empty), `apart` (a face plane of one has
+// the other wholly on or outside it, or the cut removes nothing), else
+// `unknown`. A crushed pair that overlaps only in crushed volume then needs
+// no second pass to know it still overlaps.
+enum class UncutOverlap : std::int8_t { unknown, overlapping, apart };
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut);
 
 namespace detail {
 // intersect() forced through its general (heap) path; for tests that check

@@ -286,6 +286,29 @@ bool separated(const SideMasks& s, size_t np) {
   return all != 0;
 }
 
+// For an empty cut overlap, what the two classifications of the cut pass
+// say about the bodies without the cut (UncutOverlap). Lane nq of p's
+// masks (and np of q's) is the cut's; margin: how far inside a vertex must
+// be for the overlap to be certainly non-empty.
+UncutOverlap uncut_overlap(const SideMasks& ma, size_t nva, int nfb, const SideMasks& mb, size_t nvb, int nfa,
+                           double margin) {
+  const uint64_t planes_b = (uint64_t{1} << nfb) - 1, planes_a = (uint64_t{1} << nfa) - 1;
+  uint64_t all_a = planes_b, all_b = planes_a;
+  for (size_t v = 0; v < nva; ++v) all_a &= ma.nonneg[v];
+  for (size_t v = 0; v < nvb; ++v) all_b &= mb.nonneg[v];
+  if (all_a || all_b) return UncutOverlap::apart;
+  auto inside = [margin](const SideMasks& s, size_t nv, int nplanes) {
+    for (size_t v = 0; v < nv; ++v) {
+      const double* d = s.d + v * s.stride;
+      bool in = true;
+      for (int j = 0; j < nplanes && in; ++j) in = d[j] < -margin;
+      if (in) return true;
+    }
+    return false;
+  };
+  return inside(ma, nva, nfb) || inside(mb, nvb, nfa) ? UncutOverlap::overlapping : UncutOverlap::unknown;
+}
+
 // skip: faces of p that add nothing (their planes pass through the
 // reference point; only the cut body's, whose area vector is not summed).
 void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane* cut, const SideMasks& s,
@@ -318,7 +341,7 @@ void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const
 // so its face adds nothing to the volume sums, and its area follows from the
 // closed surface (finish). o: the reference point without a cut.
 Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o,
-                        const Plane* cut = nullptr, bool cut_a = false) {
+                        const Plane* cut = nullptr, bool cut_a = false, UncutOverlap* uncut = nullptr) {
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
   SideMasks ma, mb;  // a against b's planes (and the cut), b against a's planes (and the cut)
   Accumulator acc;
@@ -334,8 +357,12 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     const size_t nv = p.vertices.size();
     uint64_t out = 0, nonneg = ~uint64_t{0};
     for (size_t v = 0; v < nv; ++v) out |= mp.out[v], nonneg &= mp.nonneg[v];
-    if (!(out & bit)) return intersect_small(a, b, eps, o);  // the cut removes nothing
-    if (nonneg & bit) return {};                              // nothing is left
+    if (!(out & bit)) {  // the cut removes nothing
+      const Overlap whole = intersect_small(a, b, eps, o);
+      if (uncut && whole.empty()) *uncut = UncutOverlap::apart;
+      return whole;
+    }
+    if (nonneg & bit) return {};  // nothing is left
     const int nf = static_cast<int>(p.faces.size());
     uint64_t crossing = 0;
     for (int f = 0; f < nf; ++f) {
@@ -375,7 +402,14 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     classify(a, b, nullptr, eps, ma);
     classify(b, a, nullptr, eps, mb);
   }
-  if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return {};
+  // (with a cut: what the masks say about the uncut bodies when the cut
+  // overlap is empty)
+  auto empty_cut = [&]() {
+    if (cut && uncut)
+      *uncut = uncut_overlap(ma, a.vertices.size(), nfb, mb, b.vertices.size(), nfa, 1e6 * eps);
+    return Overlap{};
+  };
+  if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return empty_cut();
   // Coplanar pairs: face i of A near plane j of B, or face j of B near plane i of A.
   const auto plane_a = [&](int i) -> const Plane& { return i < nfa ? a.planes[i] : *cut; };
   const auto plane_b = [&](int j) -> const Plane& { return j < nfb ? b.planes[j] : *cut; };
@@ -401,7 +435,8 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     }
   add_faces_small(a, b, cut, ma, cut && cut_a ? skip : 0, true, acc);
   add_faces_small(b, a, cut, mb, cut && !cut_a ? skip : 0, false, acc);
-  return finish(acc);
+  const Overlap r = finish(acc);
+  return r.empty() ? empty_cut() : r;
 }
 
 // ---- general path: any size, heap tables ----------------------------------
@@ -531,16 +566,21 @@ Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Bo
 namespace {
 
 Overlap intersect_cut_with(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
-                           const BoundingSphere& sa, const BoundingSphere& sb, bool plane_test) {
+                           const BoundingSphere& sa, const BoundingSphere& sb, bool plane_test,
+                           UncutOverlap* uncut = nullptr) {
   const ConvexPolyhedron& p = cut_a ? a : b;
   const ConvexPolyhedron& q = cut_a ? b : a;
+  if (uncut) *uncut = UncutOverlap::unknown;
   if (p.vertices.empty()) return {};
   if (!small_enough(p, q, 1) || !small_enough(q, p, 1))  // large bodies: the general path on the clipped body
     return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
   double eps;
   Vec3 o;
-  if (!prepare(a, b, sa, sb, plane_test, eps, o)) return {};  // A n B empty, so is the cut one
-  return intersect_small(a, b, eps, o, &cut, cut_a);
+  if (!prepare(a, b, sa, sb, plane_test, eps, o)) {  // A n B empty, so is the cut one
+    if (uncut) *uncut = UncutOverlap::apart;
+    return {};
+  }
+  return intersect_small(a, b, eps, o, &cut, cut_a, uncut);
 }
 
 }  // namespace
@@ -552,6 +592,11 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb) {
   return intersect_cut_with(a, b, cut, cut_a, sa, sb, false);
+}
+
+Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
+                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut) {
+  return intersect_cut_with(a, b, cut, cut_a, sa, sb, false, &uncut);
 }
 
 Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {

@@ -406,10 +406,17 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       Plane cut;
       cut.normal = R * h.cut_normal;
       cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
-      o = intersect_cut(wa, wb, cut, cb == a, sa, sb);
+      UncutOverlap uncut;
+      o = intersect_cut(wa, wb, cut, cb == a, sa, sb, uncut);
       if (o.empty() || !(o.area > 0.0)) {
-        const Overlap full = intersect(wa, wb, sa, sb);
-        if (full.empty() || !(full.area > 0.0)) {
+        // Nothing beyond the cut: is there anything within it? (The cut
+        // pass often shows it; else the full overlap says.)
+        bool overlapping = uncut == UncutOverlap::overlapping;
+        if (uncut == UncutOverlap::unknown) {
+          const Overlap full = intersect(wa, wb, sa, sb);
+          overlapping = !full.empty() && full.area > 0.0;
+        }
+        if (!overlapping) {
           reject(k);
           continue;  // apart: the cut is forgotten
         }

@@ -299,6 +299,47 @@ TEST_CASE("grid-aligned boxes under a common rotation: coplanar faces only up to
   CHECK(coplanar_pairs > 300);
 }
 
+TEST_CASE("an empty intersect_cut tells whether the uncut bodies overlap only where that is certain",
+          "[geometry][intersect]") {
+  // A crushed pair that overlaps only in crushed volume: the cut leaves
+  // nothing of the overlap. The verdict must agree with intersect(a, b)
+  // whenever it is given. It is given for 45 % of the overlapping pairs
+  // here (the others cross only edge to edge, with no vertex inside) and
+  // 86 % of the apart ones; in a settled rubble pile it saves nearly every
+  // second pass (docs/performance.md).
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int known_overlapping = 0, known_apart = 0, overlapping_pairs = 0, apart_pairs = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ConvexPolyhedron a = test::random_prism(rng, Vec3::Zero(), 0.0);
+    const ConvexPolyhedron b = test::random_prism(rng, Vec3::Zero(), 0.6 + 0.6 * std::abs(u(rng)));
+    Plane cut;
+    cut.normal = Vec3(u(rng), u(rng), u(rng)).normalized();
+    cut.offset = 0.5 * u(rng);
+    for (const bool cut_a : {true, false}) {
+      UncutOverlap verdict = UncutOverlap::unknown;
+      const Overlap o = intersect_cut(a, b, cut, cut_a, bounding_sphere(a), bounding_sphere(b), verdict);
+      if (!o.empty()) continue;
+      const Overlap full = intersect(a, b);
+      const bool overlapping = !full.empty() && full.area > 0.0;
+      ++(overlapping ? overlapping_pairs : apart_pairs);
+      INFO("trial " << trial << (cut_a ? ", A cut" : ", B cut") << ": full overlap " << full.volume);
+      if (verdict == UncutOverlap::overlapping) {
+        CHECK(overlapping);
+        ++known_overlapping;
+      } else if (verdict == UncutOverlap::apart) {
+        CHECK_FALSE(overlapping);
+        ++known_apart;
+      }
+    }
+  }
+  INFO("empty cut overlaps: " << overlapping_pairs << " overlapping (" << known_overlapping << " known), "
+                                << apart_pairs << " apart (" << known_apart << " known)");
+  CHECK(overlapping_pairs > 100);
+  CHECK(known_overlapping > overlapping_pairs / 3);
+  CHECK(known_apart > apart_pairs / 2);
+}
+
 TEST_CASE("intersect_cut equals intersecting the clipped body, either body cut", "[geometry][intersect]") {
   // The crushed pair's elastic overlap: A (or B) blunted by a cut plane
   // through the overlap, against building the clipped body and intersecting.
