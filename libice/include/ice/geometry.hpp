@@ -118,8 +118,8 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
                       const BoundingSphere& sa, const BoundingSphere& sb);
 // When the cut overlap is empty, whether A and B without the cut overlap,
 // where the cut pass shows it for free: `overlapping` (a vertex of one lies
-// inside the other by over 1e6 x the coplanarity tolerance, about 10 um:
-// intersect(a, b) is certainly not empty), `apart` (a face plane of one has
+// inside the other by over 1e6 x the coplanarity tolerance, 10-20 um for
+// bodies within 10 m of the origin: intersect(a, b) is certainly not empty), `apart` (a face plane of one has
 // the other wholly on or outside it, or the cut removes nothing), else
 // `unknown`. A crushed pair that overlaps only in crushed volume then needs
 // no second pass to know it still overlaps.
