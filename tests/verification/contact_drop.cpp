@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "contact_support.hpp"
@@ -43,7 +44,9 @@ void check_stacked(const Model& m, const State& s) {
   std::vector<double> z;
   for (int i = 1; i < m.body_count(); ++i) z.push_back(s.position[i].z());
   std::sort(z.begin(), z.end());
-  for (std::size_t k = 0; k < z.size(); ++k) INFO("resting height " << k << ": " << z[k] << " m");
+  std::string heights;
+  for (double zk : z) heights += " " + std::to_string(zk);
+  INFO("resting heights [m]:" << heights);
   CHECK(z[0] > 0.4 * thickness);  // the lowest block still above the floor's surface
   for (std::size_t k = 1; k < z.size(); ++k) CHECK(z[k] - z[k - 1] > 0.5 * thickness);  // none sunk by over h / 2
 }

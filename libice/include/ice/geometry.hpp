@@ -117,12 +117,15 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb);
 // When the cut overlap is empty, whether A and B without the cut overlap,
-// where the cut pass shows it for free: `overlapping` (a vertex of one lies
-// inside the other by over 1e6 x the coplanarity tolerance, 10-20 um for
-// bodies within 10 m of the origin: intersect(a, b) is certainly not empty), `apart` (a face plane of one has
-// the other wholly on or outside it, or the cut removes nothing), else
-// `unknown`. A crushed pair that overlaps only in crushed volume then needs
-// no second pass to know it still overlaps.
+// where the cut pass shows it for free (to rounding): `overlapping` (a
+// vertex of one lies inside the other by over 1e6 x the coplanarity
+// tolerance, i.e. 1e-6 x (r_a + r_b + the largest |coordinate| of the two
+// sphere centres): intersect(a, b) is not empty, though its area is zero
+// when one body lies wholly inside the other), `apart` (a face plane of one
+// has the other wholly on or outside it; the cut removes nothing and A n B
+// is empty; or the bounding spheres miss), else `unknown`. A crushed pair
+// that overlaps only in crushed volume then needs no second pass to know
+// it still overlaps.
 enum class UncutOverlap : std::int8_t { unknown, overlapping, apart };
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut);

@@ -279,9 +279,9 @@ void classify(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane*
 }
 
 // True when all of p's vertices lie on or outside one of q's planes (its
-// cut plane included): the overlap is empty.
-bool separated(const SideMasks& s, size_t np) {
-  uint64_t all = ~uint64_t{0};
+// cut plane included; only the lanes given): the overlap is empty.
+bool separated(const SideMasks& s, size_t np, uint64_t lanes = ~uint64_t{0}) {
+  uint64_t all = lanes;
   for (size_t v = 0; v < np && all; ++v) all &= s.nonneg[v];
   return all != 0;
 }
@@ -292,11 +292,8 @@ bool separated(const SideMasks& s, size_t np) {
 // be for the overlap to be certainly non-empty.
 UncutOverlap uncut_overlap(const SideMasks& ma, size_t nva, int nfb, const SideMasks& mb, size_t nvb, int nfa,
                            double margin) {
-  const uint64_t planes_b = (uint64_t{1} << nfb) - 1, planes_a = (uint64_t{1} << nfa) - 1;
-  uint64_t all_a = planes_b, all_b = planes_a;
-  for (size_t v = 0; v < nva; ++v) all_a &= ma.nonneg[v];
-  for (size_t v = 0; v < nvb; ++v) all_b &= mb.nonneg[v];
-  if (all_a || all_b) return UncutOverlap::apart;
+  const uint64_t planes_b = (uint64_t{1} << nfb) - 1, planes_a = (uint64_t{1} << nfa) - 1;  // (nf < 64 here)
+  if (separated(ma, nva, planes_b) || separated(mb, nvb, planes_a)) return UncutOverlap::apart;
   auto inside = [margin](const SideMasks& s, size_t nv, int nplanes) {
     for (size_t v = 0; v < nv; ++v) {
       const double* d = s.d + v * s.stride;
@@ -359,7 +356,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     for (size_t v = 0; v < nv; ++v) out |= mp.out[v], nonneg &= mp.nonneg[v];
     if (!(out & bit)) {  // the cut removes nothing
       const Overlap whole = intersect_small(a, b, eps, o);
-      if (uncut && whole.empty()) *uncut = UncutOverlap::apart;
+      if (uncut) *uncut = whole.empty() ? UncutOverlap::apart : UncutOverlap::overlapping;
       return whole;
     }
     if (nonneg & bit) return {};  // nothing is left

@@ -119,6 +119,12 @@ double gap_along(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Vec
   return bmin - amax;
 }
 
+// The extent [lo, hi] of p along u.
+void extent_along(const ConvexPolyhedron& p, const Vec3& u, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec3& v : p.vertices) lo = std::min(lo, u.dot(v)), hi = std::max(hi, u.dot(v));
+}
+
 // A face plane of A or B that separates them by more than margin; returns
 // the direction (pointing from A to B) or false.
 bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double margin, Vec3& dir) {
@@ -172,7 +178,7 @@ int crushed_body(const Model& m, const ConvexPolyhedron& wa, const ConvexPolyhed
 // lo (a slab, a wedge, a corner: V ~ tau^p gives tau = p y). Then the root
 // is bracketed: bisection while nothing is kept below it (the overlap can
 // start well above lo, where a tilted body's corner meets the other), then
-// regula falsi (Illinois). Accepted with V_e at 75-100 % of the cap.
+// regula falsi (Illinois). Accepted with V_e at 90-100 % of the cap.
 Plane cut_at_cap(const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const BoundingSphere& sa,
                  const BoundingSphere& sb, bool cut_a, const Vec3& u, double lo, double depth, double y,
                  const Overlap& full) {
@@ -188,16 +194,20 @@ Plane cut_at_cap(const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const B
   bool lo_keeps = false;  // the overlap kept at t_lo is not empty (g_lo is real)
   int last_side = 0;
   double tau = std::clamp(depth * y * full.area / full.volume, 0.0, depth);
-  constexpr int max_probes = 16;
+  // Bisection needs about log2(depth / y) probes to reach a kept layer.
+  const int max_probes = 8 + static_cast<int>(std::ceil(std::log2(std::max(2.0, depth / y))));
   for (int probe = 1;; ++probe) {
     const Overlap e = kept(tau);
     const bool nothing = e.empty() || !(e.area > 0.0);
     const double g = nothing ? 0.0 : e.volume - y * e.area;
-    if (!nothing && g <= 0.0 && g >= -0.25 * y * e.area) return cut;
+    if (!nothing && g <= 0.0 && g >= -0.1 * y * e.area) return cut;
     const int side = nothing || g <= 0.0 ? -1 : 1;
     if (side < 0) {
-      t_lo = tau;
-      if (!nothing) g_lo = g, lo_keeps = true;
+      if (!nothing) {
+        t_lo = tau, g_lo = g, lo_keeps = true;
+      } else if (!lo_keeps) {
+        t_lo = tau;  // (nothing kept above a kept layer can only be rounding)
+      }
     } else {
       t_hi = tau, g_hi = g;
     }
@@ -240,14 +250,20 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   // off the face where the bodies overlap deeply, through the side faces in
   // the overlap.) A body meeting it with an edge or a corner is crushed
   // square to n.
+  // (The facing face must also pass through the overlap: within twice its
+  // mean thickness of the centroid, so that a face of a faceted body that
+  // the overlap never reaches is not taken.)
   Vec3 u = cut_body == 0 ? n : Vec3(-n);  // from the crushed body into the other
   const Plane* facing = nullptr;
   for (const Plane& p : other.planes)
     if (!facing || p.normal.dot(u) < facing->normal.dot(u)) facing = &p;
-  if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0)) u = -facing->normal;
-  double cmin = std::numeric_limits<double>::infinity(), cmax = -cmin, omin = cmin, omax = -cmin;
-  for (const Vec3& v : crushed.vertices) cmin = std::min(cmin, u.dot(v)), cmax = std::max(cmax, u.dot(v));
-  for (const Vec3& v : other.vertices) omin = std::min(omin, u.dot(v)), omax = std::max(omax, u.dot(v));
+  const double reach = 2.0 * full.volume / full.area + yield_depth;
+  if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0) &&
+      std::abs(facing->signed_distance(full.centroid)) <= reach)
+    u = -facing->normal;
+  double cmin, cmax, omin, omax;
+  extent_along(crushed, u, cmin, cmax);
+  extent_along(other, u, omin, omax);
   const double lo = std::max(cmin, omin), depth = std::min(cmax, omax) - lo;
   if (!(depth > 0.0)) return;
   const Plane cut = cut_at_cap(wa, wb, sa, sb, cut_body == 0, u, lo, depth, yield_depth, full);
@@ -399,7 +415,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
     // The elastic overlap: with the crushed body's cut applied, if any.
     Overlap o;
-    bool apart = false;  // crushed, overlapping, but not beyond the cut
+    bool only_crushed = false;  // the bodies overlap, but not beyond the cut
     if (h.cut_body >= 0) {
       const int cb = h.cut_body == 0 ? a : b;
       const Mat3 R = s.orientation[cb].toRotationMatrix();
@@ -421,7 +437,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
           continue;  // apart: the cut is forgotten
         }
         o = Overlap{};
-        apart = true;
+        only_crushed = true;
       }
     } else {
       o = intersect(wa, wb, sa, sb);
@@ -431,7 +447,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
       }
     }
     const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
-    const Vec3 vrel = apart ? Vec3::Zero()
+    const Vec3 vrel = only_crushed ? Vec3::Zero()
                             : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
                                    (s.velocity[a] + s.angular_velocity[a].cross(ra)));
     // Reduced mass for the derived damping: fixed bodies count as infinitely
@@ -445,7 +461,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     cw.slot_active[k] = 1;
     ++touching;
     slot.history = h;
-    slot.point = apart ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
+    slot.point = only_crushed ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
     slot.arm_a = slot.point - s.position[a];
     slot.arm_b = slot.point - s.position[b];
     slot.relative_velocity = vrel;

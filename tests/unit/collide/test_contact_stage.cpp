@@ -262,7 +262,7 @@ TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the o
   // point is far off the block, so along the cut's normal the overlap
   // starts well above where the two bodies' extents start to overlap.
   // After the call that crushes, the same positions again must find the
-  // pair in contact at 75-100 % of its cap k_n V_e = sigma_p A_e, not
+  // pair in contact at 90-100 % of its cap k_n V_e = sigma_p A_e, not
   // crushing: the cut went to the root of V_e - y A_e. (Regula falsi from
   // where the extents meet did not reach it in 8 probes: the cut removed
   // nothing and the pair crushed on every step without a record.)
@@ -302,9 +302,51 @@ TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the o
     const ContactPair& h = s.contacts[0];
     CHECK(h.cut_body == 0);  // the ice block
     CHECK_FALSE(w.contact.slot[0].result.yielded);
-    REQUIRE(h.previous_area > 0.0);
-    const double share = c.normal_stiffness * h.previous_volume / (c.plastic_limit * h.previous_area);
-    CHECK(share >= 0.75 - 1e-9);
-    CHECK(share <= 1.0 + 1e-9);
+    // The elastic overlap under the cut, recomputed (the pair's stored
+    // volume is capped).
+    Plane cut;
+    cut.normal = s.orientation[0].toRotationMatrix() * h.cut_normal;
+    cut.offset = h.cut_offset + cut.normal.dot(s.position[0]);
+    const ConvexPolyhedron ice_block = m.shape[0].transformed(s.orientation[0].toRotationMatrix(), s.position[0]);
+    const ConvexPolyhedron beam_now = m.shape[1].transformed(s.orientation[1].toRotationMatrix(), s.position[1]);
+    const Overlap e = intersect_cut(ice_block, beam_now, cut, true);
+    REQUIRE(e.area > 0.0);
+    const double share = c.normal_stiffness * e.volume / (c.plastic_limit * e.area);
+    CHECK(share >= 0.9 - 1e-9);
+    CHECK(share <= 1.0 + 1e-6);
   }
+}
+
+TEST_CASE("a crushed flat is cut parallel to the face that presses on it") {
+  // Two ice blocks stacked face on face, the upper one 0.05 m aside and
+  // pressed 5 mm in: the overlap's normal leans off the vertical through
+  // the lower block's side face inside the upper one, but the cut must be
+  // exactly parallel to the pressing face (a tilt of 1e-3 rad over 0.2 m
+  // is eight yield depths: a sliver would be left in contact).
+  Model m;
+  State s;
+  const ConvexPolyhedron box = ConvexPolyhedron::box(Vec3(-0.1, -0.1, -0.0225), Vec3(0.1, 0.1, 0.0225));
+  put_body(m, s, box, 930, BodyKind::dynamic, BodyRole::ice);
+  put_body(m, s, box.transformed(Mat3::Identity(), Vec3(0.05, 0.0, 0.045 - 0.005)), 930, BodyKind::dynamic,
+           BodyRole::ice);
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  Workspace w;
+  size_workspace(m, w);
+  broad_phase(m, s, w);
+  contact_forces(m, s, w);
+  REQUIRE(s.contacts.size() == 1);
+  REQUIRE(w.contact.slot[0].result.yielded);
+  const ContactPair& h = s.contacts[0];
+  REQUIRE(h.cut_body >= 0);
+  const int cb = h.cut_body == 0 ? h.a : h.b;
+  const Vec3 normal = s.orientation[cb].toRotationMatrix() * h.cut_normal;
+  const Overlap full = intersect(m.shape[0].transformed(Mat3::Identity(), s.position[0]),
+                                 m.shape[1].transformed(Mat3::Identity(), s.position[1]));
+  INFO("overlap normal " << (full.area_vector_a / full.area).transpose() << ", cut normal " << normal.transpose());
+  CHECK(std::abs((full.area_vector_a / full.area).z()) < 1.0 - 1e-4);  // the overlap's normal does lean
+  CHECK(std::abs(std::abs(normal.z()) - 1.0) < 1e-12);
+  CHECK(std::abs(normal.x()) < 1e-12);
+  CHECK(std::abs(normal.y()) < 1e-12);
 }
