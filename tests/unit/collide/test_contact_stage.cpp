@@ -255,6 +255,21 @@ TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apar
   CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
 }
 
+namespace {
+
+// Ice contact coefficients as in the validation case (E = 70 MPa, h = 0.045 m),
+// then the broad phase and one contact call at the bodies' positions.
+void first_contact_call(Model& m, State& s, Workspace& w) {
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  size_workspace(m, w);
+  broad_phase(m, s, w);
+  contact_forces(m, s, w);
+}
+
+}  // namespace
+
 TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the overlap starts") {
   // A long fixed beam (2 x 0.1 x 0.1 m, turned 45 degrees about its axis so
   // that an edge points down, then sloped by 5-15 degrees) pressed 2-10 mm
@@ -286,13 +301,8 @@ TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the o
                                       .transformed(R, Vec3(0, 0, 0.0225 - depth) + R * Vec3(0, 0, half));
     m.structures.push_back(Structure{"beam", StructureType::wall, {}, 1.0});
     m.structures[0].bodies.push_back(put_body(m, s, beam, 0.0, BodyKind::fixed, BodyRole::structure, 0));
-    m.dt = 1e-5;
-    m.beam_material.youngs_modulus = 70e6;
-    m.ice_thickness = 0.045;
     Workspace w;
-    size_workspace(m, w);
-    broad_phase(m, s, w);
-    contact_forces(m, s, w);
+    first_contact_call(m, s, w);
     INFO("trial " << trial << ": slope " << slope << " rad, depth " << depth << " m");
     REQUIRE(s.contacts.size() == 1);
     REQUIRE(w.contact.slot[0].result.yielded);
@@ -329,13 +339,8 @@ TEST_CASE("a crushed flat is cut parallel to the face that presses on it") {
   put_body(m, s, box, 930, BodyKind::dynamic, BodyRole::ice);
   put_body(m, s, box.transformed(Mat3::Identity(), Vec3(0.05, 0.0, 0.045 - 0.005)), 930, BodyKind::dynamic,
            BodyRole::ice);
-  m.dt = 1e-5;
-  m.beam_material.youngs_modulus = 70e6;
-  m.ice_thickness = 0.045;
   Workspace w;
-  size_workspace(m, w);
-  broad_phase(m, s, w);
-  contact_forces(m, s, w);
+  first_contact_call(m, s, w);
   REQUIRE(s.contacts.size() == 1);
   REQUIRE(w.contact.slot[0].result.yielded);
   const ContactPair& h = s.contacts[0];
