@@ -34,6 +34,12 @@ using namespace ice;
 
 namespace {
 
+Vec2 vertex_mean(const std::vector<Vec2>& plan) {
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& v : plan) c += v;
+  return c / static_cast<double>(plan.size());
+}
+
 struct Pile {
   Model m;
   State s;
@@ -65,9 +71,7 @@ Pile make_cvt_pile(int n, double grow) {
   m.structure_of[floor] = 0;
   for (int k = 0; k < 10; ++k)
     for (const auto& plan : mesh.cells) {
-      Vec2 c = Vec2::Zero();
-      for (const Vec2& v : plan) c += v;
-      c /= static_cast<double>(plan.size());
+      const Vec2 c = vertex_mean(plan);
       std::vector<Vec2> grown;
       for (const Vec2& v : plan) grown.push_back(c + (1.0 + grow) * (v - c));
       const Mat3 R = (Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitX()) * Eigen::AngleAxisd(0.002 * u(rng), Vec3::UnitY()) *
@@ -122,9 +126,7 @@ const Pile& settled_rubble() {
     for (int k = 0; k < layers; ++k) {
       const Vec2 shift(0.1 * u(rng), 0.1 * u(rng));
       for (const auto& plan : mesh.cells) {
-        Vec2 c = Vec2::Zero();
-        for (const Vec2& v : plan) c += v;
-        c /= static_cast<double>(plan.size());
+        const Vec2 c = vertex_mean(plan);
         const ConvexPolyhedron b = ConvexPolyhedron::prism(plan, -h / 2, h / 2);
         const Mat3 R = (Eigen::AngleAxisd(pi * u(rng), Vec3::UnitZ()) *
                         Eigen::AngleAxisd(0.15 * u(rng), Vec3(u(rng), u(rng), 0).normalized()))

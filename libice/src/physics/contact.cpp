@@ -234,9 +234,12 @@ Plane cut_at_cap(const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, const B
 // and never keeps a flat that has drifted out of parallel with the face
 // pressing on it (whose elastic overlap would be a sliver, its cap
 // sigma_p A_e collapsed).
+// elastic: the pair's elastic overlap this step, which is the full overlap
+// when the pair had no cut (then not computed again).
 void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const ConvexPolyhedron& wb,
-           const BoundingSphere& sa, const BoundingSphere& sb, double yield_depth, ContactPair& h) {
-  const Overlap full = intersect(wa, wb, sa, sb);
+           const BoundingSphere& sa, const BoundingSphere& sb, const Overlap& elastic, double yield_depth,
+           ContactPair& h) {
+  const Overlap full = h.cut_body < 0 ? elastic : intersect(wa, wb, sa, sb);
   if (full.empty() || !(full.area > 0.0) || !(full.volume > yield_depth * full.area)) return;
   const Vec3 n = full.area_vector_a / full.area;  // from A into B
   const int cut_body = crushed_body(m, wa, wb, n, h);
@@ -456,7 +459,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
     slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
-    if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, yield_depth, h);
+    if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
