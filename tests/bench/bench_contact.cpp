@@ -233,7 +233,7 @@ BENCHMARK(BM_NarrowRejected)->Unit(benchmark::kMicrosecond);
 // Times contact_forces on a pile made ready by the caller; items =
 // touching pairs; exact_overlaps = pairs reaching the exact overlap per call.
 void time_overlapping_pile(benchmark::State& state, Pile& p) {
-  const std::int64_t clipped0 = p.w.contact.clipped;
+  const std::int64_t clipped0 = p.w.contact.clipped, witnessed0 = p.w.contact.witnessed;
   for (auto _ : state) {
     contact_forces(p.m, p.s, p.w);
     benchmark::DoNotOptimize(p.s.contacts.data());
@@ -244,6 +244,7 @@ void time_overlapping_pile(benchmark::State& state, Pile& p) {
   state.counters["crushed"] = cut;
   state.counters["candidates"] = static_cast<double>(p.w.contact.candidates.size());
   state.counters["exact_overlaps"] = static_cast<double>(p.w.contact.clipped - clipped0) / state.iterations();
+  state.counters["witnessed"] = static_cast<double>(p.w.contact.witnessed - witnessed0) / state.iterations();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
 }
 

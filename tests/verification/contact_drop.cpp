@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -84,4 +85,29 @@ TEST_CASE("contact: blocks crush into each other no further than the crushing wo
   CHECK(s.energy.contact_plastic > 1.0);  // the drop does crush
   CHECK(sigma_p * interpenetration <= s.energy.contact_plastic);
   check_stacked(m, s);
+}
+
+TEST_CASE("contact: the crushed-only witnesses change no bit of a drop", "[verification][contact]") {
+  // Pairs that overlap only in crushed volume skip intersect_cut while
+  // their witness holds (geometry.hpp). The same drop with every witness
+  // forgotten before each step must give the same bits.
+  const Model m = drop_model(6, 0.3);
+  State with = initial_state(m), without = with;
+  Workspace w_with, w_without;
+  for (int k = 0; k < 4000; ++k) {
+    step(m, with, w_with);
+    for (ContactSlot& slot : w_without.contact.slot) slot.witness = CrushedOnlyWitness{};
+    step(m, without, w_without);
+  }
+  INFO("steps of crushed-only pairs proved by a witness: " << w_with.contact.witnessed);
+  CHECK(w_with.contact.witnessed > 100);
+  CHECK(w_without.contact.witnessed == 0);
+  CHECK(with.contacts.size() == without.contacts.size());
+  bool same = with.contacts.size() == without.contacts.size();
+  for (int i = 0; i < m.body_count(); ++i)
+    same = same && std::memcmp(with.position[i].data(), without.position[i].data(), sizeof(Vec3)) == 0 &&
+           std::memcmp(with.velocity[i].data(), without.velocity[i].data(), sizeof(Vec3)) == 0 &&
+           std::memcmp(with.angular_velocity[i].data(), without.angular_velocity[i].data(), sizeof(Vec3)) == 0;
+  CHECK(same);
+  CHECK(std::memcmp(&with.energy.contact_plastic, &without.energy.contact_plastic, sizeof(double)) == 0);
 }

@@ -120,6 +120,10 @@ struct ContactSlot {
   PairForce result;
   ContactPair history;
   std::uint8_t active = 0;       // touching this step (force may still be 0)
+  // Kept across steps while the candidate list stands: proves cheaply that
+  // a crushed pair still overlaps only in crushed volume (geometry.hpp).
+  // Scratch: a witness only saves work, results do not depend on it.
+  CrushedOnlyWitness witness;
 };
 
 // Contact scratch data, a member of Workspace (not part of a checkpoint:
@@ -151,6 +155,7 @@ struct ContactWorkspace {
   // Counters (diagnostics and benchmarks).
   std::int64_t rebuilds = 0;
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
+  std::int64_t witnessed = 0;  // of the clipped: crushed-only pairs proved so by their witness
 };
 
 // Books the pending dissipation of the last contact_forces call with the

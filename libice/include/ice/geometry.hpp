@@ -130,6 +130,35 @@ enum class UncutOverlap : std::int8_t { unknown, overlapping, apart };
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                       const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut);
 
+// A witness that a crushed pair overlaps only in crushed volume: P (the
+// crushed body) cut by `cut` does not meet Q, while P and Q overlap. Found
+// once from the bodies, it is checked again at later steps with a few
+// support evaluations instead of intersect_cut (contact keeps one per
+// pair). It proves:
+//  - separation: max over P's vertices of (normal - lambda cut.normal).x +
+//    lambda cut.offset (lambda >= 0, a bound on normal.x over P cut) lies
+//    below min over Q's vertices of normal.x, by a clearance of 1e-9 x the
+//    pair's scale (as in intersect) x (1 + lambda);
+//  - overlap: vertex `vertex` of Q (of P if vertex_of_p) lies inside the
+//    other body by twice the margin of intersect_cut's `overlapping`
+//    verdict;
+//  - the cut removes part of P, not all of it.
+// So when it holds, intersect_cut(P, Q, cut, ...) with the same spheres is
+// empty with verdict UncutOverlap::overlapping. World frame; any witness
+// may be checked against any pair (a stale one only fails).
+struct CrushedOnlyWitness {
+  Vec3 normal = Vec3::Zero();
+  double lambda = 0.0;
+  int vertex = -1;  // -1: none
+  bool vertex_of_p = false;
+};
+// False (and w cleared) when none is found: the candidate directions are
+// the cut's normal and the inward normals of Q's faces.
+bool find_crushed_only_witness(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane& cut,
+                               const BoundingSphere& sp, const BoundingSphere& sq, CrushedOnlyWitness& w);
+bool crushed_only_witness_holds(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane& cut,
+                                const BoundingSphere& sp, const BoundingSphere& sq, const CrushedOnlyWitness& w);
+
 namespace detail {
 // intersect() forced through its general (heap) path; for tests that check
 // both paths give identical bits.

@@ -20,6 +20,7 @@
 #include <immintrin.h>
 #endif
 
+#include "geometry/pair_tolerance.hpp"
 #include "geometry/polygon.hpp"
 #include "ice/geometry.hpp"
 
@@ -27,10 +28,9 @@ namespace ice {
 
 namespace {
 
-// Fast path limits: faces (the mask width) and vertices per body, and
-// entries of each vertex-to-plane distance table.
-constexpr size_t kMaxFaces = 64;
-constexpr size_t kMaxEntries = 1024;
+using detail::kMaxEntries;
+using detail::kMaxFaces;
+using detail::small_enough;
 // Up to kLanes planes are stored as kLanes columns, up to 2 kLanes as
 // 2 kLanes, zero padded, so that a point's distances to all of them are one
 // or two fixed-width vector operations (a hexagonal prism and a cut: 9).
@@ -39,9 +39,9 @@ constexpr int kLanes = 8;
 // Relative tolerances of the coplanar-face rule: a face of A and a face of B
 // are one plane when their normals agree to kParallel (sine of the angle)
 // and all vertices of one of the two faces lie within kCoplanar x (size +
-// position scale of the pair) of the other's plane.
+// position scale of the pair, detail::pair_scale) of the other's plane.
 constexpr double kParallel = 1e-9;
-constexpr double kCoplanar = 1e-12;
+using detail::kCoplanar;
 
 enum class Rule { none, same, opposite };
 
@@ -412,7 +412,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
   // overlap is empty)
   auto empty_cut = [&]() {
     if (cut && uncut)
-      *uncut = uncut_overlap(ma, a.vertices.size(), nfb, mb, b.vertices.size(), nfa, 1e6 * eps);
+      *uncut = uncut_overlap(ma, a.vertices.size(), nfb, mb, b.vertices.size(), nfa, detail::kInsideFactor * eps);
     return Overlap{};
   };
   if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return empty_cut();
@@ -423,7 +423,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     for (uint64_t bits = ma.face_near[i]; bits; bits &= bits - 1) {
       const int j = std::countr_zero(bits);
       const Rule r = parallel_rule(a.planes[i], plane_b(j));
-      if (r == Rule::opposite) return {};  // touching face to face: A n B lies in the plane
+      if (r == Rule::opposite) return empty_cut();  // touching face to face: A n B lies in the plane
       if (r == Rule::same) {
         ma.same[i] |= uint64_t{1} << j;
         if (j < nfb) mb.same[j] |= uint64_t{1} << i;
@@ -433,7 +433,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     for (uint64_t bits = mb.face_near[j]; bits; bits &= bits - 1) {
       const int i = std::countr_zero(bits);
       const Rule r = parallel_rule(plane_a(i), b.planes[j]);
-      if (r == Rule::opposite) return {};
+      if (r == Rule::opposite) return empty_cut();
       if (r == Rule::same) {
         if (i < nfa) ma.same[i] |= uint64_t{1} << j;
         mb.same[j] |= uint64_t{1} << i;
@@ -526,12 +526,6 @@ Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, 
   return finish(acc);
 }
 
-// p's side of the fast path fits; extra: q has a cut plane (one more plane).
-bool small_enough(const ConvexPolyhedron& p, const ConvexPolyhedron& q, size_t extra = 0) {
-  return p.faces.size() <= kMaxFaces && p.vertices.size() <= kMaxFaces && q.planes.size() + extra <= kMaxFaces &&
-         p.vertices.size() * (q.planes.size() + extra) <= kMaxEntries;
-}
-
 // The cheap rejections shared by intersect and intersect_cut (false: A n B
 // is certainly empty), then the coplanar tolerance and the reference point.
 // plane_test: also the face planes' early exit (callers that give the
@@ -543,8 +537,7 @@ bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Boundin
   const double reach = sa.radius + sb.radius;
   if ((sa.center - sb.center).squaredNorm() > reach * reach) return false;
   if (plane_test && (separated_by_planes(a, b) || separated_by_planes(b, a))) return false;
-  const double scale = sa.radius + sb.radius + sa.center.cwiseAbs().maxCoeff() + sb.center.cwiseAbs().maxCoeff();
-  eps = kCoplanar * scale;
+  eps = kCoplanar * detail::pair_scale(sa, sb);
   o = 0.5 * (sa.center + sb.center);
   return true;
 }

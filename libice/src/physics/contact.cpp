@@ -336,7 +336,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     cw.slot[k].active = 0;
     cw.slot_active[k] = 0;
   };
-  std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
+  std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
   // The candidates that can touch: not bonded by an intact beam, bounding
   // spheres within reach. Only their bodies need world shapes (an intact
   // sheet needs none: updating every shape would cost more than all else).
@@ -382,7 +382,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   cw.live_order.resize(nlive);
   for (std::int64_t k = 0; k < ncand; ++k)
     if (cw.live[k]) cw.live_order[start[cw.live[k] - 1]++] = k;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching, witnessed)
   for (std::int64_t i = 0; i < nlive; ++i) {
     const std::int64_t k = cw.live_order[i];
     const ContactCandidate& cd = cw.candidates[k];
@@ -420,27 +420,40 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     Overlap o;
     bool only_crushed = false;  // the bodies overlap, but not beyond the cut
     if (h.cut_body >= 0) {
-      const int cb = h.cut_body == 0 ? a : b;
+      const bool cut_a = h.cut_body == 0;
+      const int cb = cut_a ? a : b;
       const Mat3 R = s.orientation[cb].toRotationMatrix();
       Plane cut;
       cut.normal = R * h.cut_normal;
       cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
-      UncutOverlap uncut;
-      o = intersect_cut(wa, wb, cut, cb == a, sa, sb, uncut);
-      if (o.empty() || !(o.area > 0.0)) {
-        // Nothing beyond the cut: is there anything within it? (The cut
-        // pass often shows it; else the full overlap says.)
-        bool overlapping = uncut == UncutOverlap::overlapping;
-        if (uncut == UncutOverlap::unknown) {
-          const Overlap full = intersect(wa, wb, sa, sb);
-          overlapping = !full.empty() && full.area > 0.0;
-        }
-        if (!overlapping) {
-          reject(k);
-          continue;  // apart: the cut is forgotten
-        }
-        o = Overlap{};
+      const ConvexPolyhedron &wp = cut_a ? wa : wb, &wq = cut_a ? wb : wa;
+      const BoundingSphere &sp = cut_a ? sa : sb, &sq = cut_a ? sb : sa;
+      // A pair that overlapped only in crushed volume at the last step
+      // usually still does: its witness proves it for a few support
+      // evaluations, with the result intersect_cut would give.
+      if (crushed_only_witness_holds(wp, wq, cut, sp, sq, slot.witness)) {
         only_crushed = true;
+        ++witnessed;
+      } else {
+        UncutOverlap uncut;
+        o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut);
+        slot.witness = CrushedOnlyWitness{};
+        if (o.empty() || !(o.area > 0.0)) {
+          // Nothing beyond the cut: is there anything within it? (The cut
+          // pass often shows it; else the full overlap says.)
+          bool overlapping = uncut == UncutOverlap::overlapping;
+          if (uncut == UncutOverlap::unknown) {
+            const Overlap full = intersect(wa, wb, sa, sb);
+            overlapping = !full.empty() && full.area > 0.0;
+          }
+          if (!overlapping) {
+            reject(k);
+            continue;  // apart: the cut is forgotten
+          }
+          o = Overlap{};
+          only_crushed = true;
+          find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness);
+        }
       }
     } else {
       o = intersect(wa, wb, sa, sb);
@@ -476,6 +489,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   cw.plane_rejects += plane_rejects;
   cw.clipped += clipped;
   cw.touching += touching;
+  cw.witnessed += witnessed;
 
   // History, loads on structures and energy terms, in candidate order.
   s.contacts.clear();
