@@ -410,10 +410,13 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     }
     cw.has_plane[k] = 0;
     ++clipped;
-    ContactPair h;
+    // The pair's history, updated in its slot (a rejected pair's slot
+    // history is never read).
+    ContactPair& h = slot.history;
     if (cw.history_of[k] >= 0) {
       h = s.contacts[cw.history_of[k]];
     } else {
+      h = ContactPair{};
       h.a = a, h.b = b;
     }
     // The elastic overlap: with the crushed body's cut applied, if any.
@@ -476,7 +479,6 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
-    slot.history = h;
     slot.point = only_crushed ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
     slot.arm_a = slot.point - s.position[a];
     slot.arm_b = slot.point - s.position[b];
