@@ -90,7 +90,8 @@ TEST_CASE("contact: blocks crush into each other no further than the crushing wo
 TEST_CASE("contact: the crushed-only witnesses change no bit of a drop", "[verification][contact]") {
   // Pairs that overlap only in crushed volume skip intersect_cut while
   // their witness holds (geometry.hpp). The same drop with every witness
-  // forgotten before each step must give the same bits.
+  // forgotten before each step (as a restart forgets them once) must give
+  // the same bits.
   const Model m = drop_model(6, 0.3);
   State with = initial_state(m), without = with;
   Workspace w_with, w_without;
@@ -102,12 +103,25 @@ TEST_CASE("contact: the crushed-only witnesses change no bit of a drop", "[verif
   INFO("steps of crushed-only pairs proved by a witness: " << w_with.contact.witnessed);
   CHECK(w_with.contact.witnessed > 100);
   CHECK(w_without.contact.witnessed == 0);
-  CHECK(with.contacts.size() == without.contacts.size());
-  bool same = with.contacts.size() == without.contacts.size();
+  auto same_vec = [](const Vec3& x, const Vec3& y) { return std::memcmp(x.data(), y.data(), sizeof(Vec3)) == 0; };
+  auto same_num = [](double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; };
+  bool same_bodies = true;
   for (int i = 0; i < m.body_count(); ++i)
-    same = same && std::memcmp(with.position[i].data(), without.position[i].data(), sizeof(Vec3)) == 0 &&
-           std::memcmp(with.velocity[i].data(), without.velocity[i].data(), sizeof(Vec3)) == 0 &&
-           std::memcmp(with.angular_velocity[i].data(), without.angular_velocity[i].data(), sizeof(Vec3)) == 0;
-  CHECK(same);
-  CHECK(std::memcmp(&with.energy.contact_plastic, &without.energy.contact_plastic, sizeof(double)) == 0);
+    same_bodies = same_bodies && same_vec(with.position[i], without.position[i]) &&
+                  same_vec(with.velocity[i], without.velocity[i]) &&
+                  same_vec(with.angular_velocity[i], without.angular_velocity[i]) &&
+                  std::memcmp(with.orientation[i].coeffs().data(), without.orientation[i].coeffs().data(),
+                              4 * sizeof(double)) == 0;
+  CHECK(same_bodies);
+  REQUIRE(with.contacts.size() == without.contacts.size());
+  bool same_history = true;
+  for (std::size_t k = 0; k < with.contacts.size(); ++k) {
+    const ContactPair &x = with.contacts[k], &y = without.contacts[k];
+    same_history = same_history && x.a == y.a && x.b == y.b && x.cut_body == y.cut_body &&
+                   same_vec(x.cut_normal, y.cut_normal) && same_num(x.cut_offset, y.cut_offset) &&
+                   same_vec(x.tangential_spring, y.tangential_spring) && same_num(x.plastic_volume, y.plastic_volume) &&
+                   same_num(x.elastic_energy, y.elastic_energy);
+  }
+  CHECK(same_history);
+  CHECK(same_num(with.energy.contact_plastic, without.energy.contact_plastic));
 }

@@ -138,14 +138,17 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 //  - separation: max over P's vertices of (normal - lambda cut.normal).x +
 //    lambda cut.offset (lambda >= 0, a bound on normal.x over P cut) lies
 //    below min over Q's vertices of normal.x, by a clearance of 1e-9 x the
-//    pair's scale (as in intersect) x (1 + lambda);
+//    pair's scale (r_p + r_q + the largest |coordinate| of the two sphere
+//    centres, the scale of intersect's tolerances) x (1 + lambda);
 //  - overlap: vertex `vertex` of Q (of P if vertex_of_p) lies inside the
 //    other body by twice the margin of intersect_cut's `overlapping`
 //    verdict;
-//  - the cut removes part of P, not all of it.
+//  - the cut removes part of P, not all of it; both bodies are within
+//    intersect's fast path and their spheres within reach.
 // So when it holds, intersect_cut(P, Q, cut, ...) with the same spheres is
 // empty with verdict UncutOverlap::overlapping. World frame; any witness
-// may be checked against any pair (a stale one only fails).
+// may be checked against any pair (a stale one fails, or is still a valid
+// proof).
 struct CrushedOnlyWitness {
   Vec3 normal = Vec3::Zero();
   double lambda = 0.0;

@@ -19,10 +19,11 @@ namespace ice {
 
 namespace {
 
-// Clearance of the separation (relative to pair_scale, like the coplanar
-// tolerance; far above rounding, far below the micrometres bodies move in
-// a step), and how far inside the other body the witness vertex must be:
-// twice intersect's margin, so that intersect_cut sees it inside too.
+// Clearance of the separation (relative to pair_scale, a thousand times the
+// coplanar tolerance: far above rounding, and for ice blocks a few metres
+// from the origin a few nanometres), and how far inside the other body the
+// witness vertex must be: twice intersect's margin, so that intersect_cut
+// sees it inside too.
 constexpr double kClearance = 1e3 * detail::kCoplanar;
 constexpr double kInside = 2.0 * detail::kInsideFactor * detail::kCoplanar;
 // lambda is a multiplier of the cut plane's offset: bounded so that the
@@ -49,31 +50,30 @@ double bound(const ConvexPolyhedron& p, const Plane& cut, const Vec3& n, double 
 // The lambda in [0, kMaxLambda] that minimises max_v (a_v - lambda h_v),
 // a_v = n.v and h_v = cut distance of P's vertex v: a convex piecewise-linear
 // function, walked from lambda = 0 to the right along its active line until
-// the active line no longer falls.
+// the active line no longer falls. (Any lambda >= 0 gives a valid bound:
+// rounding here can only cost a witness, never make a wrong one.)
 double best_lambda(const ConvexPolyhedron& p, const Plane& cut, const Vec3& n) {
   const int nv = static_cast<int>(p.vertices.size());
   double a[64], h[64];
-  if (nv > 64) return 0.0;  // (bound() holds for any lambda; 0 is P's own support)
+  if (nv == 0 || nv > 64) return 0.0;  // (0: P's own support)
   for (int v = 0; v < nv; ++v) a[v] = n.dot(p.vertices[v]), h[v] = cut.signed_distance(p.vertices[v]);
+  // the line active just right of 0: the largest value, ties to the least
+  // fall (smallest h)
+  int i = 0;
+  for (int v = 1; v < nv; ++v)
+    if (a[v] > a[i] || (a[v] == a[i] && h[v] < h[i])) i = v;
   double lambda = 0.0;
-  for (int step = 0; step < nv; ++step) {
-    // the line active just right of lambda: the largest value, ties to the
-    // least fall (smallest h)
-    int i = 0;
-    for (int v = 1; v < nv; ++v) {
-      const double fv = a[v] - lambda * h[v], fi = a[i] - lambda * h[i];
-      if (fv > fi || (fv == fi && h[v] < h[i])) i = v;
-    }
-    if (!(h[i] > 0.0)) break;  // it rises or stays: the minimum
-    // the next line to overtake it, at the nearest crossing to the right
-    double next = kMaxLambda;
+  while (h[i] > 0.0) {  // it falls: go right to the line that overtakes it
+    int next = -1;
+    double at = kMaxLambda;
     for (int v = 0; v < nv; ++v)
       if (h[v] < h[i]) {
-        const double x = (a[i] - a[v]) / (h[i] - h[v]);
-        if (x > lambda && x < next) next = x;
+        const double x = std::max(lambda, (a[i] - a[v]) / (h[i] - h[v]));
+        if (x < at || (x == at && next >= 0 && h[v] < h[next])) at = x, next = v;
       }
-    lambda = next;
-    if (lambda >= kMaxLambda) break;
+    lambda = at;
+    if (next < 0) break;  // nothing overtakes it before kMaxLambda
+    i = next;             // (h[i] falls each time: at most nv turns)
   }
   return std::min(lambda, kMaxLambda);
 }
@@ -89,10 +89,15 @@ bool inside(const Vec3& x, const ConvexPolyhedron& body, double margin) {
   return true;
 }
 
-// Only pairs within intersect_cut's fast path, whose verdict on an empty cut
-// overlap is the one the witness proves.
-bool fast_path(const ConvexPolyhedron& p, const ConvexPolyhedron& q) {
-  return detail::small_enough(p, q, 1) && detail::small_enough(q, p, 1);
+// Pairs that intersect_cut takes through its fast path, past the cheap
+// rejections (whole bodies, spheres within reach, as prepare): only there
+// is its verdict on an empty cut overlap the one the witness proves.
+bool kernel_would_clip(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const BoundingSphere& sp,
+                       const BoundingSphere& sq) {
+  if (p.vertices.empty() || q.vertices.empty() || p.faces.empty() || q.faces.empty()) return false;
+  if (!detail::small_enough(p, q, 1) || !detail::small_enough(q, p, 1)) return false;
+  const double reach = sp.radius + sq.radius;
+  return (sp.center - sq.center).squaredNorm() <= reach * reach;
 }
 
 // The cut removes part of P but not all of it, by more than rounding.
@@ -118,8 +123,7 @@ bool find_crushed_only_witness(const ConvexPolyhedron& p, const ConvexPolyhedron
                                const BoundingSphere& sp, const BoundingSphere& sq, CrushedOnlyWitness& w) {
   w = CrushedOnlyWitness{};
   const double scale = detail::pair_scale(sp, sq);
-  if (p.vertices.empty() || q.vertices.empty() || !fast_path(p, q) || !cut_crosses(p, cut, kClearance * scale))
-    return false;
+  if (!kernel_would_clip(p, q, sp, sq) || !cut_crosses(p, cut, kClearance * scale)) return false;
   // A vertex inside the other body: of Q in P first (Q's corner in P's
   // crushed zone), else of P in Q.
   const double margin = kInside * scale;
@@ -149,7 +153,7 @@ bool find_crushed_only_witness(const ConvexPolyhedron& p, const ConvexPolyhedron
 
 bool crushed_only_witness_holds(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const Plane& cut,
                                 const BoundingSphere& sp, const BoundingSphere& sq, const CrushedOnlyWitness& w) {
-  if (w.vertex < 0 || !(w.lambda >= 0.0 && w.lambda <= kMaxLambda) || !fast_path(p, q)) return false;
+  if (w.vertex < 0 || !(w.lambda >= 0.0 && w.lambda <= kMaxLambda) || !kernel_would_clip(p, q, sp, sq)) return false;
   const double scale = detail::pair_scale(sp, sq);
   return gap(p, q, cut, w.normal, w.lambda) > kClearance * scale * (1.0 + w.lambda) &&
          cut_crosses(p, cut, kClearance * scale) && vertex_inside(p, q, w, kInside * scale);

@@ -45,28 +45,36 @@ TEST_CASE("crushed-only witness: a block resting in a crushed flat", "[geometry]
   CHECK_FALSE(holds(p, q.transformed(Mat3::Identity(), Vec3(0, 0, 0.5)), cut, w));
   // Nothing to find when the cut overlap is not empty.
   CrushedOnlyWitness none;
-  CHECK_FALSE(find_crushed_only_witness(p, q.transformed(Mat3::Identity(), Vec3(0, 0, -0.3)), cut,
-                                        bounding_sphere(p), bounding_sphere(q), none));
+  const ConvexPolyhedron pressed = q.transformed(Mat3::Identity(), Vec3(0, 0, -0.3));
+  CHECK_FALSE(find_crushed_only_witness(p, pressed, cut, bounding_sphere(p), bounding_sphere(pressed), none));
   CHECK(none.vertex == -1);
 }
 
-TEST_CASE("crushed-only witness: a corner in the crushed zone beside the cut needs a face of Q",
+TEST_CASE("crushed-only witness: a slab leaning into the crushed layer needs a face of Q and a multiplier",
           "[geometry][crushed_only]") {
-  // P the unit cube cut by x + z <= 1.2 (its edge at x = z = 1 crushed
-  // off); Q a cube turned 45 degrees about y with its lower corner edge at
-  // (1.05, y, 0.5): below the cut plane's height there, so no plane
-  // parallel to the cut separates, but outside the cut half-space.
+  // P the unit cube crushed down to z = 0.5. Q a slab 0.15 thick tilted
+  // down by 30 degrees towards +x, its near bottom edge at (0.9, y, 0.6) in
+  // the crushed layer; it dips below z = 0.5 only beyond x = 1, outside P.
+  // The cut's normal cannot separate (min over Q of z is 0.3); Q's bottom
+  // face, inward normal n = (sin 30, 0, cos 30), does, with the bound
+  // max over P of (n - lambda e_z).x + 0.5 lambda smallest at
+  // lambda = cos 30 (where the lines of P's top and bottom vertices cross).
   const ConvexPolyhedron p = ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  const Plane cut{Vec3(1, 0, 1).normalized(), 1.2 / std::sqrt(2.0)};
-  const Mat3 turn = Eigen::AngleAxisd(pi / 4, Vec3::UnitY()).toRotationMatrix();
-  const ConvexPolyhedron unit = ConvexPolyhedron::box(Vec3(-0.5, 0.2, -0.5), Vec3(0.5, 0.8, 0.5));
-  // The turned cube's corner edge points at -x: place it at x = 0.95, z = 0.95 + a bit.
-  const ConvexPolyhedron q = unit.transformed(turn, Vec3(0.95 + 0.5 * std::sqrt(2.0), 0.0, 0.3));
+  const Plane cut{Vec3::UnitZ(), 0.5};
+  const double tilt = pi / 6;
+  const Mat3 down = Eigen::AngleAxisd(tilt, Vec3::UnitY()).toRotationMatrix();  // +x to (cos, 0, -sin)
+  const ConvexPolyhedron q =
+      ConvexPolyhedron::box(Vec3(0, 0.2, 0), Vec3(0.6, 0.8, 0.15)).transformed(down, Vec3(0.9, 0, 0.6));
   REQUIRE(crushed_only(p, q, cut));
   CrushedOnlyWitness w;
   REQUIRE(find_crushed_only_witness(p, q, cut, bounding_sphere(p), bounding_sphere(q), w));
   CHECK(holds(p, q, cut, w));
-  CHECK(w.lambda >= 0.0);
+  CHECK((w.normal - Vec3(std::sin(tilt), 0, std::cos(tilt))).norm() < 1e-12);
+  CHECK(w.lambda == Approx(std::cos(tilt)).epsilon(1e-12));
+  // Pushed 0.05 down, the bottom edge over x = 1 (then at z = 0.49) is through the cut.
+  const ConvexPolyhedron lower = q.transformed(Mat3::Identity(), Vec3(0, 0, -0.05));
+  CHECK_FALSE(holds(p, lower, cut, w));
+  CHECK_FALSE(intersect_cut(p, lower, cut, true).empty());
 }
 
 TEST_CASE("crushed-only witness: holds only where intersect_cut is empty and the bodies overlap",
@@ -76,7 +84,7 @@ TEST_CASE("crushed-only witness: holds only where intersect_cut is empty and the
   // wherever it still holds, intersect_cut must agree.
   std::mt19937_64 rng(4242);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int found = 0, held = 0, failed = 0;
+  int found = 0, by_face = 0, held = 0, failed = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const ConvexPolyhedron p = test::random_prism(rng, Vec3::Zero(), 0.0);
     const ConvexPolyhedron q = test::random_prism(rng, Vec3::Zero(), 0.6 + 0.6 * std::abs(u(rng)));
@@ -88,10 +96,11 @@ TEST_CASE("crushed-only witness: holds only where intersect_cut is empty and the
     CrushedOnlyWitness w;
     if (!find_crushed_only_witness(p, q, cut, bounding_sphere(p), bounding_sphere(q), w)) continue;
     ++found;
+    by_face += (w.normal - cut.normal).norm() > 1e-9;  // a face of Q, not the cut, separates
     INFO("trial " << trial);
     REQUIRE(crushed_only(p, q, cut));
     for (int move = 0; move < 8; ++move) {
-      const double size = 0.02 * std::pow(10.0, -move % 4);  // 2 cm down to 20 um
+      const double size = 0.02 * std::pow(10.0, -(move % 4));  // 2 cm down to 20 um
       const Mat3 R = Eigen::AngleAxisd(size * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
       const ConvexPolyhedron moved = q.transformed(R, size * Vec3(u(rng), u(rng), u(rng)));
       if (holds(p, moved, cut, w)) {
@@ -102,8 +111,10 @@ TEST_CASE("crushed-only witness: holds only where intersect_cut is empty and the
       }
     }
   }
-  INFO(found << " witnesses, " << held << " held after a move, " << failed << " failed");
+  INFO(found << " witnesses (" << by_face << " by a face of Q), " << held << " held after a move, " << failed
+              << " failed");
   CHECK(found > 100);
+  CHECK(by_face > found / 10);
   CHECK(held > 4 * found);
   CHECK(failed > found / 10);
 }
