@@ -124,6 +124,7 @@ struct ContactSlot {
   // a crushed pair still overlaps only in crushed volume (geometry.hpp).
   // Scratch: a witness only saves work, results do not depend on it.
   CrushedOnlyWitness witness;
+  std::uint8_t witness_wait = 0;  // steps to go before the next search after one found none
 };
 
 // Contact scratch data, a member of Workspace (not part of a checkpoint:

@@ -455,7 +455,10 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
           }
           o = Overlap{};
           only_crushed = true;
-          find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness);
+          // (a pair with no witness now, e.g. crossing edge to edge with
+          // no vertex inside, seldom has one at the next step: wait)
+          if (slot.witness_wait > 0) --slot.witness_wait;
+          else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = 15;
         }
       }
     } else {
