@@ -2,6 +2,8 @@
 // half-space clipping and the intersection of two polyhedra used by the
 // volume-based contact (PHYSICS.md section 5) and by buoyancy (section 6).
 #pragma once
+#include <algorithm>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -48,6 +50,20 @@ struct BoundingSphere {
   double radius = 0.0;
 };
 BoundingSphere bounding_sphere(const ConvexPolyhedron& p);
+
+// The extent of p along u: the largest and smallest u.x over its vertices
+// (-inf / +inf when empty). Inline: contact's cached-plane rejection calls
+// them for every near pair.
+inline double max_along(const ConvexPolyhedron& p, const Vec3& u) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const Vec3& v : p.vertices) m = std::max(m, u.dot(v));
+  return m;
+}
+inline double min_along(const ConvexPolyhedron& p, const Vec3& u) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : p.vertices) m = std::min(m, u.dot(v));
+  return m;
+}
 
 // Mass properties for uniform unit density: multiply volume and inertia by
 // the density. Inertia is about the centroid, in the polyhedron's axes.

@@ -30,18 +30,6 @@ constexpr double kInside = 2.0 * detail::kInsideFactor * detail::kCoplanar;
 // bound's rounding stays small against the clearance.
 constexpr double kMaxLambda = 1e3;
 
-double max_along(const ConvexPolyhedron& p, const Vec3& n) {
-  double m = -INFINITY;
-  for (const Vec3& v : p.vertices) m = std::max(m, n.dot(v));
-  return m;
-}
-
-double min_along(const ConvexPolyhedron& p, const Vec3& n) {
-  double m = INFINITY;
-  for (const Vec3& v : p.vertices) m = std::min(m, n.dot(v));
-  return m;
-}
-
 // The bound on max of n.x over P n H for this lambda.
 double bound(const ConvexPolyhedron& p, const Plane& cut, const Vec3& n, double lambda) {
   return max_along(p, n - lambda * cut.normal) + lambda * cut.offset;

@@ -112,17 +112,7 @@ namespace {
 
 // Smallest gap along n between A (below) and B (above): min_B n.v - max_A n.v.
 double gap_along(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Vec3& n) {
-  double amax = -std::numeric_limits<double>::infinity();
-  for (const Vec3& v : a.vertices) amax = std::max(amax, n.dot(v));
-  double bmin = std::numeric_limits<double>::infinity();
-  for (const Vec3& v : b.vertices) bmin = std::min(bmin, n.dot(v));
-  return bmin - amax;
-}
-
-// The extent [lo, hi] of p along u.
-void extent_along(const ConvexPolyhedron& p, const Vec3& u, double& lo, double& hi) {
-  lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Vec3& v : p.vertices) lo = std::min(lo, u.dot(v)), hi = std::max(hi, u.dot(v));
+  return min_along(b, n) - max_along(a, n);
 }
 
 // A face plane of A or B that separates them by more than margin; returns
@@ -264,10 +254,8 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   if (facing && -facing->normal.dot(u) >= std::cos(20.0 * pi / 180.0) &&
       std::abs(facing->signed_distance(full.centroid)) <= reach)
     u = -facing->normal;
-  double cmin, cmax, omin, omax;
-  extent_along(crushed, u, cmin, cmax);
-  extent_along(other, u, omin, omax);
-  const double lo = std::max(cmin, omin), depth = std::min(cmax, omax) - lo;
+  const double lo = std::max(min_along(crushed, u), min_along(other, u));
+  const double depth = std::min(max_along(crushed, u), max_along(other, u)) - lo;
   if (!(depth > 0.0)) return;
   const Plane cut = cut_at_cap(wa, wb, sa, sb, cut_body == 0, u, lo, depth, yield_depth, full);
   const int cb = cut_body == 0 ? h.a : h.b;
@@ -276,6 +264,10 @@ void crush(const Model& m, const State& s, const ConvexPolyhedron& wa, const Con
   h.cut_normal = R.transpose() * cut.normal;
   h.cut_offset = cut.offset - cut.normal.dot(s.position[cb]);
 }
+
+// Steps a crushed-only pair whose witness search found none waits before
+// the next search (docs/theory.md, "Broad and narrow phase").
+constexpr std::uint8_t witness_retry_steps = 15;
 
 // The kind of contact a candidate is likely to be, for grouping: its
 // crushed body (none, a, b, from the history), whether a body is fixed,
@@ -458,7 +450,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
           // (a pair with no witness now, e.g. crossing edge to edge with
           // no vertex inside, seldom has one at the next step: wait)
           if (slot.witness_wait > 0) --slot.witness_wait;
-          else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = 15;
+          else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = witness_retry_steps;
         }
       }
     } else {
