@@ -1,7 +1,7 @@
 # Thin wrapper around CMake: the README's two commands.
 #   make demo   install what is missing, build, run the demo case into out/demo/
 #   make test   install what is missing, build, run every test through ctest
-# Other targets: deps, build, bench, asan-test, validation, clean.
+# Other targets: deps, build, bench, asan-test, validation, layers, clean.
 
 MAKEFLAGS += --no-print-directory
 
@@ -15,7 +15,7 @@ DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev li
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
   libbenchmark-dev gnuplot-nox ffmpeg
 
-.PHONY: all deps configure build demo test bench asan-test validation clean
+.PHONY: all deps configure build demo test bench asan-test validation layers clean
 
 all: build
 
@@ -52,6 +52,10 @@ bench: build
 # e.g. make validation SIZES=1422 SEEDS=1 UNTIL=60 OUT=out/quick
 validation: build
 	@$(MAKE) -f cases/saarinen2000/Makefile BIN=$(BIN)
+
+# The include graph runs one way (docs/architecture.md).
+layers:
+	@bash tests/layers.sh
 
 asan-test:
 	@$(MAKE) --no-print-directory test BUILD=build/asan PRESET=asan

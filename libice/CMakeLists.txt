@@ -17,30 +17,31 @@ function(ice_module name)
   endif()
 endfunction()
 
+# The modules in layers, each linking only those below it (the include graph
+# runs the same way; docs/architecture.md):
+#   run -> scene -> step -> physics -> contact -> model -> mesh -> geometry -> util
+#   run -> io -> contact;  analysis -> io
 ice_module(util     DEPS hdf5::hdf5)
 ice_module(geometry)
 # CGAL stays private: its -frounding-math must not reach the solver's hot loops.
 ice_module(mesh     DEPS ice_geometry ice_util PRIVATE_DEPS CGAL::CGAL)
 ice_module(model    DEPS ice_geometry ice_mesh)
-ice_module(collide  DEPS ice_model)
-ice_module(physics  DEPS ice_model ice_collide)
-ice_module(io       DEPS ice_physics nlohmann_json::nlohmann_json hdf5::hdf5)
-ice_module(analysis DEPS ice_io)
+ice_module(contact  DEPS ice_model)
+ice_module(physics  DEPS ice_model ice_contact)
 
 # step.cpp, the time step driver, sits on top of the stage modules.
 file(GLOB top_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(top_srcs)
-  add_library(ice_step STATIC ${top_srcs})
-  target_include_directories(ice_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(ice_step PUBLIC ice_physics ice_collide)
-else()
-  add_library(ice_step INTERFACE)
-endif()
+add_library(ice_step STATIC ${top_srcs})
+target_include_directories(ice_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ice_step PUBLIC ice_physics ice_contact)
+
+ice_module(io       DEPS ice_contact nlohmann_json::nlohmann_json hdf5::hdf5)
+ice_module(scene    DEPS ice_io ice_physics)
+ice_module(analysis DEPS ice_io)
+ice_module(run      DEPS ice_scene ice_step ice_io PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_library(ice INTERFACE)
-target_link_libraries(ice INTERFACE ice_util ice_geometry ice_mesh ice_model ice_collide ice_physics ice_step ice_io ice_analysis)
+target_link_libraries(ice INTERFACE ice_util ice_geometry ice_mesh ice_model ice_contact ice_physics ice_step ice_io
+                                    ice_scene ice_analysis ice_run)
 add_library(ice::ice ALIAS ice)
-
-# The io module's run driver (run_case) calls step(): link it after ice_step.
-target_link_libraries(ice_io PUBLIC ice_step)

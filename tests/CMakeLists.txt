@@ -1,6 +1,8 @@
-# Tests mirror the source tree: tests/unit/<module>/*.cpp is one Catch2
-# executable per module; tests/verification/*.cpp are analytic simulations;
-# tests/regression/*.cpp whole-tool runs. Each TEST_CASE is one ctest test.
+# Tests mirror the source tree: tests/unit/<module>/*_test.cpp is one Catch2
+# executable per module (libice/src/<module>); tests/verification/*_test.cpp
+# are analytic simulations; tests/regression/*_test.cpp whole-tool runs. Each
+# TEST_CASE is one ctest test. Tests may include the library's private
+# headers (libice/src), e.g. the contact pipeline's.
 include(Catch)
 
 add_library(ice_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
@@ -25,7 +27,7 @@ function(ice_test_dir dir name)
   if(srcs)
     add_executable(${name} ${srcs})
     target_link_libraries(${name} PRIVATE ice_test_main ${ARGN})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/libice/src)
     catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${ice_test_timeout} ENVIRONMENT "${ice_test_environment}")
   endif()
 endfunction()
@@ -56,7 +58,7 @@ if(ICE_BUILD_BENCH)
       get_filename_component(n ${b} NAME_WE)
       add_executable(${n} ${b})
       target_link_libraries(${n} PRIVATE ice icerender_lib benchmark::benchmark)
-      target_include_directories(${n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_include_directories(${n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/libice/src)
       set_target_properties(${n} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
     endforeach()
   endif()

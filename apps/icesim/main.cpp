@@ -1,5 +1,5 @@
 // icesim: run an ice-structure case. Argument parsing only; the work is
-// ice::run_case (libice/src/io/run_case.cpp).
+// ice::run_case (libice/src/run/run_case.cpp).
 #include <CLI/CLI.hpp>
 
 #include <iostream>

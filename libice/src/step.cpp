@@ -1,10 +1,10 @@
-// One explicit time step: the stages in a fixed order (DESIGN.md, "The
+// One explicit time step: the stages in a fixed order (docs/theory.md, "The
 // step"). Switched-off stages are not called at all.
+#include "ice/step.hpp"
+
 #include <chrono>
 
-#include "ice/contact.hpp"
-#include "ice/step.hpp"
-#include "physics/stages.hpp"
+#include "stages.hpp"
 
 namespace ice {
 
@@ -12,27 +12,6 @@ const char* stage_name(int stage) {
   static const char* names[stage_count] = {"drive", "broadphase", "beams", "cohesive", "contact",
                                            "water", "gravity", "gather", "integrate", "record"};
   return stage >= 0 && stage < stage_count ? names[stage] : "?";
-}
-
-void Workspace::resize(const Model& m) {
-  const std::size_t n = m.body_count(), nb = m.beam_count();
-  force.assign(n, Vec3::Zero());
-  torque.assign(n, Vec3::Zero());
-  beam_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
-  beam_damping_slot.assign(nb, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
-  beam_energy.assign(nb, 0.0);
-  beam_fracture.assign(nb, 0.0);
-  rotation.assign(n, Mat3::Identity());
-  water_force.assign(n, Vec3::Zero());
-  water_torque.assign(n, Vec3::Zero());
-  drag_force.assign(n, Vec3::Zero());
-  drag_torque.assign(n, Vec3::Zero());
-  buoyancy_potential.assign(n, 0.0);
-  velocity_mid.assign(n, Vec3::Zero());
-  angular_velocity_mid.assign(n, Vec3::Zero());
-  kinetic.assign(n, 0.0);
-  gravity_potential.assign(n, 0.0);
-  failures_this_step = 0;
 }
 
 namespace {
@@ -58,7 +37,11 @@ void step(const Model& m, State& s, Workspace& w) {
   const bool water = m.switches.water && m.water.enabled;
   w.failures_this_step = 0;
   run_stage(w, stage_drive, [&] { drive_bodies(m, s, w); });
-  if (m.switches.contact) run_stage(w, stage_broadphase, [&] { broad_phase(m, s, w); });
+  if (m.switches.contact)
+    run_stage(w, stage_broadphase, [&] {
+      book_pending_contact_energy(m, s, w);  // before a rebuild moves the slots; in a run nothing is pending
+      broad_phase(m, s, w);
+    });
   if (m.beam_count() > 0) {
     run_stage(w, stage_beams, [&] { beam_forces(m, s, w); });
     // Only once some beam has failed (an intact sheet pays nothing).

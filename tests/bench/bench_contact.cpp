@@ -24,11 +24,12 @@
 #include <random>
 #include <vector>
 
-#include "ice/contact.hpp"
+#include "contact/contact.hpp"
 #include "ice/mesh.hpp"
 #include "ice/model.hpp"
 #include "ice/state.hpp"
 #include "ice/step.hpp"
+#include "ice/time_step.hpp"
 
 using namespace ice;
 
@@ -178,12 +179,20 @@ Pile make_pile(int n, double gap) {
   return p;
 }
 
+// contact_forces after the ledger booking of the call before, which it did
+// itself before the booking became a stage of its own: the figures time the
+// same work as before.
+void contact_call(Pile& p) {
+  book_pending_contact_energy(p.m, p.s, p.w);
+  contact_forces(p.m, p.s, p.w);
+}
+
 // A pile after its first broad phase and two contact calls: the crushing
 // cuts the first call made are in place, as in a running case.
 Pile ready(Pile p) {
   broad_phase(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
-  contact_forces(p.m, p.s, p.w);
+  contact_call(p);
+  contact_call(p);
   return p;
 }
 
@@ -193,7 +202,7 @@ void BM_ContactStep(benchmark::State& state) {
   const std::int64_t pairs = static_cast<std::int64_t>(p.s.contacts.size());
   for (auto _ : state) {
     broad_phase(p.m, p.s, p.w);
-    contact_forces(p.m, p.s, p.w);
+    contact_call(p);
     benchmark::DoNotOptimize(p.s.structure_force.data());
   }
   state.counters["bodies"] = p.m.body_count();
@@ -220,7 +229,7 @@ void BM_NarrowRejected(benchmark::State& state) {
   omp_set_num_threads(1);
   Pile p = ready(make_pile(1000, 1e-3));  // (the separating planes are cached)
   for (auto _ : state) {
-    contact_forces(p.m, p.s, p.w);
+    contact_call(p);
     benchmark::DoNotOptimize(p.s.contacts.data());
   }
   const auto& cw = p.w.contact;
@@ -235,7 +244,7 @@ BENCHMARK(BM_NarrowRejected)->Unit(benchmark::kMicrosecond);
 void time_overlapping_pile(benchmark::State& state, Pile& p) {
   const std::int64_t clipped0 = p.w.contact.clipped, witnessed0 = p.w.contact.witnessed;
   for (auto _ : state) {
-    contact_forces(p.m, p.s, p.w);
+    contact_call(p);
     benchmark::DoNotOptimize(p.s.contacts.data());
   }
   int cut = 0;
@@ -274,7 +283,7 @@ void keep_touching_candidates(Pile& p) {
   cw.has_plane = has;
   cw.slot.assign(kept.size(), ContactSlot{});
   cw.slot_active.assign(kept.size(), 1);
-  contact_forces(p.m, p.s, p.w);
+  contact_call(p);
 }
 
 // BM_NarrowOverlapping without the rejected candidates.

@@ -16,6 +16,7 @@
 
 #include "ice/mesh.hpp"
 #include "ice/step.hpp"
+#include "ice/time_step.hpp"
 
 namespace {
 

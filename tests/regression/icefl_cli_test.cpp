@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 #include "unit/io/tiny_model.hpp"
 
 namespace fs = std::filesystem;

@@ -8,6 +8,7 @@
 #include "ice/model.hpp"
 #include "ice/state.hpp"
 #include "ice/step.hpp"
+#include "ice/time_step.hpp"
 
 namespace ice::contact_test {
 

@@ -1,6 +1,6 @@
 // Convex polyhedra: construction, validation, exact mass properties,
 // half-space clipping and the intersection of two polyhedra used by the
-// volume-based contact (PHYSICS.md section 5) and by buoyancy (section 6).
+// volume-based contact (docs/theory.md, "Contact") and by buoyancy ("Water").
 #pragma once
 #include <algorithm>
 #include <limits>

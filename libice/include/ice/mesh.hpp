@@ -1,6 +1,6 @@
 // Ice sheet meshes: centroidal Voronoi tessellation of a plan outline into
 // convex cells (one prism each) and the beam lattice joining cells that share
-// an edge (PHYSICS.md section 1). Coordinates in plan: x along the sheet,
+// an edge (docs/theory.md, "Mesh and beam lattice"). Coordinates in plan: x along the sheet,
 // y across; cells are extruded from z = 0 to z = thickness (the case places
 // the sheet at its floating draft).
 #pragma once
@@ -31,7 +31,7 @@ struct MeshOptions {
   std::map<std::string, std::string> regions;
 };
 
-// Beam section from the shared face, a b x h rectangle (PHYSICS.md section 1).
+// Beam section from the shared face, a b x h rectangle (docs/theory.md, "Mesh and beam lattice").
 struct BeamSection {
   double width = 0.0;      // b: shared edge length [m]
   double height = 0.0;     // h: thickness [m]

@@ -21,7 +21,7 @@ namespace ice {
 enum class BodyKind : std::uint8_t { dynamic = 0, driven = 1, fixed = 2 };
 enum class BodyRole : std::uint8_t { ice = 0, ice_cover = 1, structure = 2 };
 
-// Beam (lattice) material, PHYSICS.md sections 3-4.
+// Beam (lattice) material, docs/theory.md, "Beams" and "Failure and cohesive softening".
 struct BeamMaterial {
   double youngs_modulus = 70e6;    // E [Pa]
   double poisson_ratio = 0.3;      // nu [-]
@@ -32,7 +32,7 @@ struct BeamMaterial {
   bool calibrate = false;          // scale beam moduli so the lattice's plate stiffness matches E, nu
 };
 
-// Contact, PHYSICS.md section 5. Zero means "derive from the material" by
+// Contact, docs/theory.md, "Contact". Zero means "derive from the material" by
 // the documented rule (docs/theory.md): k_n = E / contact_length, etc.
 struct ContactParams {
   double normal_stiffness = 0.0;      // k_n [N/m^3]; 0: E / contact_length
@@ -71,7 +71,7 @@ struct SectionStress {
 // A failure criterion: returns its index, the beam fails when >= 1.
 // Swappable through Model::failure_criterion.
 using FailureCriterion = double (*)(const SectionStress&, const BeamMaterial&);
-// The default (PHYSICS.md section 4): (tau/tau_s)^2 + sigma/sigma_t.
+// The default (docs/theory.md, "Failure and cohesive softening"): (tau/tau_s)^2 + sigma/sigma_t.
 // Defined in src/physics/failure.cpp.
 double mixed_mode_failure(const SectionStress& s, const BeamMaterial& mat);
 

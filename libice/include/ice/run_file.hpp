@@ -10,9 +10,12 @@
 #include "ice/geometry.hpp"
 #include "ice/model.hpp"
 #include "ice/state.hpp"
-#include "ice/util/h5.hpp"
 
 namespace ice {
+
+namespace h5 {
+class File;  // ice/util/h5.hpp: kept out of this header so users do not see <hdf5.h>
+}
 
 inline constexpr const char* run_format = "ice-fdem-run";
 inline constexpr int run_schema_version = 1;
@@ -41,6 +44,9 @@ class RunReader {
   // Throws ice::Error with one line naming the file and what is wrong
   // (not HDF5, not an icesim run file, missing group, truncated).
   explicit RunReader(const std::string& path);
+  ~RunReader();
+  RunReader(RunReader&&) noexcept;
+  RunReader& operator=(RunReader&&) noexcept;
   const std::string& path() const { return path_; }
   std::string case_json() const;
   std::string status() const;  // running, complete, interrupted, failed

@@ -1,6 +1,6 @@
 // The State: everything that changes during a run (MuJoCo's mjData). The
 // persistent part is what a checkpoint stores; a run resumed from it
-// continues bit for bit. Scratch buffers live in Workspace (step.hpp).
+// continues bit for bit. Scratch buffers live in Workspace (workspace.hpp).
 #pragma once
 #include <array>
 #include <cstdint>

@@ -2,6 +2,7 @@
 
 #include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 
 namespace ice {
 

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/format.hpp"
+
 namespace ice {
 
 using nlohmann::json;
@@ -227,11 +229,6 @@ class Checker {
     }
     return *p;
   }
-  static std::string fmt(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-  }
 
  private:
   std::string source_;
@@ -377,8 +374,8 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   w.drag_coefficient = c.non_negative(r, "water.drag_coefficient", "drag coefficient");
   w.surface_z = c.finite(r, "water.surface_z");
   if (w.enabled && k.ice_density >= w.density)
-    c.fail("key 'ice.density' = " + Checker::fmt(k.ice_density) + " is out of range: ice must be lighter than water.density = " +
-           Checker::fmt(w.density) + " to float");
+    c.fail("key 'ice.density' = " + fmt(k.ice_density) + " is out of range: ice must be lighter than water.density = " +
+           fmt(w.density) + " to float");
 
   if (r["time"]["dt"].is_string()) {
     k.dt = 0.0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 
 namespace ice {
 
@@ -71,6 +72,10 @@ RunReader::RunReader(const std::string& path) : path_(path) {
   for (const auto& [name, v] : energy_terms(EnergyLedger{}))
     if (f.exists("/energy/" + name)) samples_ = std::min(samples_, rows_of(f, "/energy/" + name));
 }
+
+RunReader::~RunReader() = default;
+RunReader::RunReader(RunReader&&) noexcept = default;
+RunReader& RunReader::operator=(RunReader&&) noexcept = default;
 
 std::string RunReader::case_json() const { return file_->read_string("/case"); }
 std::string RunReader::status() const { return file_->attribute("/", "status"); }

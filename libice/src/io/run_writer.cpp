@@ -4,6 +4,7 @@
 
 #include "ice/contact.hpp"
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 #include "ice/version.hpp"
 
 namespace ice {

@@ -7,6 +7,7 @@
 
 #include "ice/run_file.hpp"
 #include "ice/util/atomic_file.hpp"
+#include "ice/util/h5.hpp"
 
 namespace ice {
 

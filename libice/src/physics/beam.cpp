@@ -1,8 +1,9 @@
 // Intact beams: 3D co-rotational elastic-viscous Timoshenko beams between
 // element centroids, and the failure check at both end sections
 // (docs/theory.md, "Beams" and "Failure and cohesive softening").
+#include "ice/workspace.hpp"
 #include "physics/beam_kinematics.hpp"
-#include "physics/stages.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

@@ -6,7 +6,7 @@
 
 #include "ice/model.hpp"
 #include "ice/state.hpp"
-#include "ice/step.hpp"
+#include "ice/workspace.hpp"
 
 namespace ice {
 

@@ -11,8 +11,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ice/workspace.hpp"
 #include "physics/beam_kinematics.hpp"
-#include "physics/stages.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

@@ -1,6 +1,8 @@
-// Driven bodies: prescribed velocity, rotation locked (PHYSICS.md section 2).
+// Driven bodies: prescribed velocity, rotation locked (docs/theory.md, "Rigid
+// bodies and time integration").
 // Also caches each body's rotation matrix for the stages of this step.
-#include "physics/stages.hpp"
+#include "ice/workspace.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

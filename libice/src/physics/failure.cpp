@@ -1,5 +1,5 @@
-// The default beam failure criterion (PHYSICS.md section 4; docs/theory.md,
-// "Failure and cohesive softening"): mixed mode after Schreyer et al. (2006),
+// The default beam failure criterion (docs/theory.md, "Failure and cohesive
+// softening"): mixed mode after Schreyer et al. (2006),
 // Mohr-Coulomb-like. Compression (sigma < 0) raises the shear strength.
 #include "ice/model.hpp"
 

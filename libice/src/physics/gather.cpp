@@ -1,8 +1,9 @@
 // Gather the per-interaction force slots per body in a fixed order (CSR
 // adjacency, beams in increasing index), so the sums are identical for any
 // thread count; then the contacts (gather_contacts) and external loads.
-#include "ice/contact.hpp"
-#include "physics/stages.hpp"
+#include "contact/contact.hpp"
+#include "ice/workspace.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

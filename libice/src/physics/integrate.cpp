@@ -6,7 +6,8 @@
 // locked; fixed bodies do not move.
 #include <cmath>
 
-#include "physics/stages.hpp"
+#include "ice/workspace.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

@@ -11,8 +11,8 @@
 #include <array>
 #include <vector>
 
-#include "ice/contact.hpp"
-#include "physics/stages.hpp"
+#include "contact/contact.hpp"
+#include "ice/workspace.hpp"
 
 namespace ice {
 

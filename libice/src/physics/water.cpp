@@ -1,4 +1,4 @@
-// Still water (PHYSICS.md section 6; docs/theory.md, "Water"): exact
+// Still water (docs/theory.md, "Water"): exact
 // buoyancy of each dynamic body's submerged part, and quadratic drag per
 // submerged face moving into the water,
 //   f = -1/2 rho_w C_d A_f max(0, v_f . n)^2 n   at the face's (submerged) centroid,
@@ -7,8 +7,9 @@
 // waterline clipping of the faces otherwise).
 #include <cmath>
 
+#include "ice/workspace.hpp"
 #include "model/water_line.hpp"
-#include "physics/stages.hpp"
+#include "physics/parallel.hpp"
 
 namespace ice {
 

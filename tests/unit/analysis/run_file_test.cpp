@@ -10,6 +10,7 @@
 
 #include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 #include "icerender/sequence.hpp"
 #include "unit/io/tiny_model.hpp"
 

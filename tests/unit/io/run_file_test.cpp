@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "ice/run_file.hpp"
+#include "ice/util/h5.hpp"
 #include "unit/io/tiny_model.hpp"
 
 using namespace ice;

@@ -7,6 +7,7 @@
 
 #include "ice/mesh.hpp"
 #include "ice/step.hpp"
+#include "ice/time_step.hpp"
 
 using namespace ice;
 

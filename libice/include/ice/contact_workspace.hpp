@@ -1,0 +1,114 @@
+// The contact stage's working data, a member of Workspace (ice/workspace.hpp):
+// the derived coefficients, the broad phase's candidate pairs and each
+// pair's force slot. Written and read by src/contact; public because
+// Workspace is, and tests read the slots.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ice/geometry.hpp"
+#include "ice/model.hpp"
+#include "ice/state.hpp"
+
+namespace ice {
+
+// ContactParams with every 0 ("derive") replaced by its documented rule:
+//   k_n = E / h_c, h_c = ice thickness;  k_t = k_n h_c^2 * 2(1-nu)/(2-nu);
+//   skin = 0.2 x mean bounding radius of the ice bodies.
+// E and nu are the beam material's. normal_damping > 0 overrides the
+// damping ratio with a fixed c_n [N s/m^3].
+struct ContactCoefficients {
+  double normal_stiffness = 0.0;      // k_n [N/m^3]
+  double contact_length = 0.0;        // h_c [m]
+  double damping_ratio = 0.0;         // zeta [-]
+  double normal_damping = 0.0;        // c_n [N s/m^3]; 0: from zeta per pair
+  double plastic_limit = 0.0;         // sigma_p [Pa]
+  double tangential_stiffness = 0.0;  // k_t [N/m]
+  double friction_ice_ice = 0.0;      // mu, also ice - ice cover
+  double friction_ice_structure = 0.0;
+  double skin = 0.0;                  // [m]
+};
+// contact_coefficients(m) in ice/contact.hpp derives them.
+
+// What one pair's force law (pair_force, src/contact/contact.hpp) gives for
+// a step, kept in the pair's slot for gathering and the energy ledger.
+struct PairForce {
+  Vec3 force_b = Vec3::Zero();  // on B at the overlap centroid; A gets -force_b
+  double normal = 0.0;          // f_n >= 0 [N]
+  double elastic = 0.0;         // k_n (V - V_p) [N]
+  Vec3 normal_dir = Vec3::Zero();
+  // Energy this step [J]: dissipated by the viscous part, by crushing and by
+  // friction slip; stored is the pair's current elastic energy (normal +
+  // tangential spring).
+  // (damping and friction here use the given relative velocity; the ledger
+  // uses record_contact_energy's mid-step velocities instead.)
+  double damping = 0.0, plastic = 0.0, friction = 0.0, stored = 0.0;
+  Vec3 tangential = Vec3::Zero();     // tangential part of force_b [N]
+  double spring_energy_change = 0.0;  // of the tangential spring this step [J]
+  double elastic_energy_change = 0.0; // of the normal elastic energy this step [J]
+  bool yielded = false;               // k_n V exceeded sigma_p A: crushing this step
+  double excess_volume = 0.0;         // V - sigma_p A / k_n when yielded: to be cut off [m^3]
+  bool plastic_step = false;          // yielded now or the cut moved at the previous step:
+                                      // the ledger books f_el work minus dE_el as crushing
+  bool in_contact = false;      // keep the pair's history (V > 0)
+};
+
+// Broad-phase candidate: a body pair (a < b) whose skin-inflated AABBs
+// overlapped at the last rebuild. beam is the beam joining them or -1;
+// while that beam is not broken the pair does not contact.
+struct ContactCandidate {
+  std::int32_t a = -1, b = -1;
+  std::int32_t beam = -1;
+};
+
+// Per candidate, written by contact_forces, read by gather_contacts.
+struct ContactSlot {
+  Vec3 force_b = Vec3::Zero();   // force on b [N]; a gets -force_b
+  Vec3 torque_a = Vec3::Zero();  // about a's centroid [N m]
+  Vec3 torque_b = Vec3::Zero();
+  Vec3 point = Vec3::Zero();     // overlap centroid [m]
+  Vec3 arm_a = Vec3::Zero(), arm_b = Vec3::Zero();  // point - centroid of a, b [m]
+  Vec3 relative_velocity = Vec3::Zero();            // of b's material w.r.t. a's at the point, used by the force [m/s]
+  PairForce result;
+  ContactPair history;
+  std::uint8_t active = 0;       // touching this step (force may still be 0)
+  // Kept across steps while the candidate list stands: proves cheaply that
+  // a crushed pair still overlaps only in crushed volume (geometry.hpp).
+  // Scratch: a witness only saves work, results do not depend on it.
+  CrushedOnlyWitness witness;
+  std::uint8_t witness_wait = 0;  // steps to go before the next search after one found none
+};
+
+// Contact scratch data, a member of Workspace (not part of a checkpoint:
+// everything here is rebuilt from the State, and the cached separating
+// planes only reject pairs that are certainly apart, so results do not
+// depend on it).
+struct ContactWorkspace {
+  bool built = false;
+  int body_count = 0;
+  ContactCoefficients coeff;
+  std::vector<Vec3> rebuild_position;     // body positions at the last rebuild
+  std::vector<Quat> rebuild_orientation;
+  std::vector<ContactCandidate> candidates;  // sorted by (a, b)
+  std::vector<Plane> separating_plane;       // per candidate, world frame
+  std::vector<std::uint8_t> has_plane;       // per candidate
+  std::vector<ContactSlot> slot;             // per candidate
+  std::vector<std::uint8_t> slot_active;     // per candidate: slot[k].active, compact (loops over
+                                             // candidates read this, not the large slots); 1 = maybe
+  std::vector<std::int32_t> history_of;      // per candidate: index in s.contacts or -1
+  std::vector<ConvexPolyhedron> world;       // per body, world frame: current for the bodies of this step's live
+                                             // candidates (need_world); others keep an older pose
+  std::vector<BoundingSphere> world_sphere;  // per body, bounding_sphere(world[i]), kept with it
+  std::vector<std::uint8_t> in_candidate;    // per body
+  std::vector<std::uint8_t> live;            // per candidate: 0, or 1 + its pair class if it may touch this step
+                                             // (not bonded, spheres within reach)
+  std::vector<std::int64_t> live_order;      // the live candidates in the order the narrow phase takes them
+  std::vector<std::uint8_t> need_world;      // per body: in a live candidate (its world shape is brought up to date)
+  bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
+  // Counters (diagnostics and benchmarks).
+  std::int64_t rebuilds = 0;
+  std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
+  std::int64_t witnessed = 0;  // of the clipped: crushed-only pairs proved so by their witness
+};
+
+}  // namespace ice

@@ -1,0 +1,327 @@
+// The narrow phase (docs/theory.md, "Contact", narrow phase): contact
+// forces for the broad phase's candidates, in named phases:
+//   match_histories -> cull_candidates -> order_live_candidates
+//   -> narrow_loop (exact overlaps, force law, crushing)
+//   -> store_pairs_and_structure_loads.
+// Per candidate, cheapest test first: bonded pair, bounding spheres, the
+// cached separating direction, face directions of both bodies (pairs new
+// this step only), and only then the exact overlap polyhedron (intersect,
+// or intersect_cut for a crushed pair). The first three only reject pairs
+// that are certainly apart (by a margin), so the forces depend on the State
+// alone, never on the cache.
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "contact/contact.hpp"
+#include "contact/world_shape.hpp"
+
+namespace ice {
+
+namespace {
+
+// Smallest gap along n between A (below) and B (above): min_B n.v - max_A n.v.
+double gap_along(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Vec3& n) {
+  return min_along(b, n) - max_along(a, n);
+}
+
+// A face plane of A or B that separates them by more than margin; returns
+// the direction (pointing from A to B) or false.
+bool find_separating_direction(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double margin, Vec3& dir) {
+  for (const Plane& p : a.planes) {
+    double bmin = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : b.vertices) bmin = std::min(bmin, p.normal.dot(v));
+    if (bmin - p.offset > margin && gap_along(a, b, p.normal) > margin) {
+      dir = p.normal;
+      return true;
+    }
+  }
+  for (const Plane& p : b.planes) {
+    double amin = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : a.vertices) amin = std::min(amin, p.normal.dot(v));
+    if (amin - p.offset > margin && gap_along(a, b, -p.normal) > margin) {
+      dir = -p.normal;
+      return true;
+    }
+  }
+  return false;
+}
+
+// Steps a crushed-only pair whose witness search found none waits before
+// the next search (docs/theory.md, "Contact", narrow phase).
+constexpr std::uint8_t witness_retry_steps = 15;
+
+// The kind of contact a candidate is likely to be, for grouping: its
+// crushed body (none, a, b, from the history), whether a body is fixed,
+// and the main axis and sense of the direction from a to b.
+constexpr int pair_classes = 3 * 2 * 6;
+int pair_class(const Model& m, const State& s, const ContactWorkspace& cw, std::int64_t k) {
+  const ContactCandidate& cd = cw.candidates[k];
+  const int cut = cw.history_of[k] >= 0 ? std::clamp<int>(s.contacts[cw.history_of[k]].cut_body, -1, 1) + 1 : 0;
+  const int fixed = m.kind[cd.a] == BodyKind::fixed || m.kind[cd.b] == BodyKind::fixed;
+  const Vec3 d = s.position[cd.b] - s.position[cd.a];
+  int axis;
+  d.cwiseAbs().maxCoeff(&axis);
+  return (cut * 2 + fixed) * 6 + 2 * axis + (d[axis] > 0.0);
+}
+
+// A slot is written only when its pair touches or just stopped touching,
+// so the large slots of pairs that stay apart are never touched.
+void forget_slot(ContactWorkspace& cw, std::int64_t k) {
+  if (!cw.slot_active[k]) return;
+  cw.slot[k].active = 0;
+  cw.slot_active[k] = 0;
+}
+
+// Each candidate's index in s.contacts (the pair's history from the last
+// step) or -1.
+void match_histories(State& s, ContactWorkspace& cw) {
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+  // History of each candidate (both lists sorted by (a, b)).
+  auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
+  if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) std::sort(s.contacts.begin(), s.contacts.end(), less);
+  cw.history_of.assign(ncand, -1);
+  for (std::size_t i = 0, j = 0; i < cw.candidates.size() && j < s.contacts.size();) {
+    const auto& p = cw.candidates[i];
+    const auto& q = s.contacts[j];
+    if (p.a == q.a && p.b == q.b) {
+      cw.history_of[i] = static_cast<std::int32_t>(j);
+      ++i, ++j;
+    } else if (less(p, q)) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+}
+
+void cull_candidates(const Model& m, const State& s, ContactWorkspace& cw) {
+  const int n = m.body_count();
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+  std::int64_t sphere_rejects = 0;
+  // The candidates that can touch: not bonded by an intact beam, bounding
+  // spheres within reach. Only their bodies need world shapes (an intact
+  // sheet needs none: updating every shape would cost more than all else).
+  cw.live.resize(ncand);
+  cw.need_world.assign(n, 0);
+#pragma omp parallel for schedule(static) reduction(+ : sphere_rejects)
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    const ContactCandidate& cd = cw.candidates[k];
+    const int a = cd.a, b = cd.b;
+    cw.live[k] = 0;
+    if (cd.beam >= 0 && cd.beam < static_cast<int>(s.bond.size()) && s.bond[cd.beam] != BondState::broken) {
+      forget_slot(cw, k);
+      continue;
+    }
+    const double rsum = m.radius[a] + m.radius[b];
+    const double margin = 1e-9 * std::max(1.0, rsum);
+    if ((s.position[b] - s.position[a]).squaredNorm() > (rsum + margin) * (rsum + margin)) {
+      ++sphere_rejects;
+      forget_slot(cw, k);
+      continue;
+    }
+    cw.live[k] = static_cast<std::uint8_t>(1 + pair_class(m, s, cw, k));
+    std::atomic_ref<std::uint8_t>(cw.need_world[a]).store(1, std::memory_order_relaxed);
+    std::atomic_ref<std::uint8_t>(cw.need_world[b]).store(1, std::memory_order_relaxed);
+  }
+  // (fixed bodies keep the world shapes of the last rebuild)
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    if (cw.need_world[i] && m.kind[i] != BodyKind::fixed) {
+      update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
+      cw.world_sphere[i] = bounding_sphere(cw.world[i]);
+    }
+  cw.sphere_rejects += sphere_rejects;
+}
+
+void order_live_candidates(ContactWorkspace& cw) {
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+  // The live candidates grouped by the kind of contact they are likely to
+  // be (pair_class): similar pairs take similar branches through the
+  // kernel, so grouped they are predicted better. Each pair writes only its
+  // own slot: the order changes no result.
+  std::array<std::int64_t, pair_classes + 1> start{};
+  for (std::int64_t k = 0; k < ncand; ++k)
+    if (cw.live[k]) ++start[cw.live[k]];
+  for (int c = 0; c < pair_classes; ++c) start[c + 1] += start[c];
+  const std::int64_t nlive = start[pair_classes];
+  cw.live_order.resize(nlive);
+  for (std::int64_t k = 0; k < ncand; ++k)
+    if (cw.live[k]) cw.live_order[start[cw.live[k] - 1]++] = k;
+}
+
+// The exact overlap of each live candidate, its force (pair_force) and,
+// when it yields, the crushed body's new cut (crush): into the pair's slot.
+void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
+  const ContactCoefficients& c = cw.coeff;
+  const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
+  const double dt = m.dt;
+  const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
+  std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching, witnessed)
+  for (std::int64_t i = 0; i < nlive; ++i) {
+    const std::int64_t k = cw.live_order[i];
+    const ContactCandidate& cd = cw.candidates[k];
+    ContactSlot& slot = cw.slot[k];
+    const int a = cd.a, b = cd.b;
+    const double margin = 1e-9 * std::max(1.0, m.radius[a] + m.radius[b]);
+    const ConvexPolyhedron& wa = cw.world[a];
+    const ConvexPolyhedron& wb = cw.world[b];
+    const BoundingSphere &sa = cw.world_sphere[a], &sb = cw.world_sphere[b];
+    if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
+      ++plane_rejects;
+      forget_slot(cw, k);
+      continue;
+    }
+    // A pair that touched at the last step most likely still does: the
+    // face-direction search would only cost time (intersect rejects apart
+    // pairs by itself, with the same result).
+    Vec3 dir;
+    if (cw.history_of[k] < 0 && find_separating_direction(wa, wb, margin, dir)) {
+      cw.separating_plane[k].normal = dir;
+      cw.has_plane[k] = 1;
+      ++plane_rejects;
+      forget_slot(cw, k);
+      continue;
+    }
+    cw.has_plane[k] = 0;
+    ++clipped;
+    // The pair's history, updated in its slot (a rejected pair's slot
+    // history is never read).
+    ContactPair& h = slot.history;
+    if (cw.history_of[k] >= 0) {
+      h = s.contacts[cw.history_of[k]];
+    } else {
+      h = ContactPair{};
+      h.a = a, h.b = b;
+    }
+    // The elastic overlap: with the crushed body's cut applied, if any.
+    Overlap o;
+    bool only_crushed = false;  // the bodies overlap, but not beyond the cut
+    if (h.cut_body >= 0) {
+      const bool cut_a = h.cut_body == 0;
+      const int cb = cut_a ? a : b;
+      const Mat3 R = s.orientation[cb].toRotationMatrix();
+      Plane cut;
+      cut.normal = R * h.cut_normal;
+      cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
+      const ConvexPolyhedron &wp = cut_a ? wa : wb, &wq = cut_a ? wb : wa;
+      const BoundingSphere &sp = cut_a ? sa : sb, &sq = cut_a ? sb : sa;
+      // A pair that overlapped only in crushed volume at the last step
+      // usually still does: its witness proves it for a few support
+      // evaluations, with the result intersect_cut would give.
+      if (crushed_only_witness_holds(wp, wq, cut, sp, sq, slot.witness)) {
+        only_crushed = true;
+        ++witnessed;
+      } else {
+        UncutOverlap uncut;
+        o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut);
+        slot.witness = CrushedOnlyWitness{};
+        if (o.empty() || !(o.area > 0.0)) {
+          // Nothing beyond the cut: is there anything within it? (The cut
+          // pass often shows it; else the full overlap says.)
+          bool overlapping = uncut == UncutOverlap::overlapping;
+          if (uncut == UncutOverlap::unknown) {
+            const Overlap full = intersect(wa, wb, sa, sb);
+            overlapping = !full.empty() && full.area > 0.0;
+          }
+          if (!overlapping) {
+            forget_slot(cw, k);
+            continue;  // apart: the cut is forgotten
+          }
+          o = Overlap{};
+          only_crushed = true;
+          // (a pair with no witness now, e.g. crossing edge to edge with
+          // no vertex inside, seldom has one at the next step: wait)
+          if (slot.witness_wait > 0) --slot.witness_wait;
+          else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = witness_retry_steps;
+        }
+      }
+    } else {
+      o = intersect(wa, wb, sa, sb);
+      if (o.empty() || !(o.area > 0.0)) {
+        forget_slot(cw, k);
+        continue;
+      }
+    }
+    const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
+    const Vec3 vrel = only_crushed ? Vec3::Zero()
+                            : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
+                                   (s.velocity[a] + s.angular_velocity[a].cross(ra)));
+    // Reduced mass for the derived damping: fixed bodies count as infinitely
+    // heavy, driven ones with their own mass.
+    auto inverse_mass = [&](int i) { return m.kind[i] != BodyKind::fixed && m.mass[i] > 0.0 ? 1.0 / m.mass[i] : 0.0; };
+    const double inv = inverse_mass(a) + inverse_mass(b);
+    const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
+    slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
+    if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
+    slot.active = 1;
+    cw.slot_active[k] = 1;
+    ++touching;
+    slot.point = only_crushed ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
+    slot.arm_a = slot.point - s.position[a];
+    slot.arm_b = slot.point - s.position[b];
+    slot.relative_velocity = vrel;
+    slot.force_b = slot.result.force_b;
+    slot.torque_a = slot.arm_a.cross(-slot.force_b);
+    slot.torque_b = slot.arm_b.cross(slot.force_b);
+  }
+  cw.plane_rejects += plane_rejects;
+  cw.clipped += clipped;
+  cw.touching += touching;
+  cw.witnessed += witnessed;
+}
+
+void store_pairs_and_structure_loads(const Model& m, State& s, const ContactWorkspace& cw) {
+  const std::size_t nstruct = m.structures.size();
+  const int n = m.body_count();
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+  // History, loads on structures and energy terms, in candidate order.
+  s.contacts.clear();
+  double stored = 0.0;
+  const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    if (!cw.slot_active[k]) continue;
+    const ContactSlot& slot = cw.slot[k];
+    s.contacts.push_back(slot.history);
+    stored += slot.result.stored;
+    if (have_structure_of) {
+      const ContactCandidate& cd = cw.candidates[k];
+      const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
+      if (sa >= 0 && sa < static_cast<int>(nstruct)) {
+        s.structure_force[sa] -= slot.force_b;
+        s.structure_moment[sa] += slot.point.cross(-slot.force_b);
+      }
+      if (sb >= 0 && sb < static_cast<int>(nstruct)) {
+        s.structure_force[sb] += slot.force_b;
+        s.structure_moment[sb] += slot.point.cross(slot.force_b);
+      }
+    }
+  }
+  s.energy.contact_elastic = stored;
+}
+
+}  // namespace
+
+void contact_forces(const Model& m, State& s, Workspace& w) {
+  const std::size_t nstruct = m.structures.size();
+  s.structure_force.assign(nstruct, Vec3::Zero());
+  s.structure_moment.assign(nstruct, Vec3::Zero());
+  if (!m.switches.contact) {
+    s.contacts.clear();
+    s.energy.contact_elastic = 0.0;
+    return;
+  }
+  ContactWorkspace& cw = w.contact;
+  match_histories(s, cw);
+  if (cw.slot_active.size() != cw.slot.size()) cw.slot_active.assign(cw.slot.size(), 1);
+  cull_candidates(m, s, cw);
+  order_live_candidates(cw);
+  narrow_loop(m, s, cw);
+  store_pairs_and_structure_loads(m, s, cw);
+  cw.energy_pending = true;
+}
+
+}  // namespace ice

@@ -1,0 +1,264 @@
+// Scene assembly: ice prisms at the floating draft, the driven band, the
+// static ice cover and the structures as fixed convex bodies.
+#include "ice/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ice/time_step.hpp"
+#include "util/format.hpp"
+
+namespace ice {
+
+namespace {
+
+struct Extent {
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -std::numeric_limits<double>::infinity();
+  double y_min = std::numeric_limits<double>::infinity(), y_max = -std::numeric_limits<double>::infinity();
+};
+
+Extent extent_of(const SheetMesh& mesh) {
+  Extent e;
+  for (const auto& cell : mesh.cells)
+    for (const auto& v : cell) {
+      e.x_min = std::min(e.x_min, v.x()), e.x_max = std::max(e.x_max, v.x());
+      e.y_min = std::min(e.y_min, v.y()), e.y_max = std::max(e.y_max, v.y());
+    }
+  return e;
+}
+
+double draft_of(const Case& c) { return c.ice_density / c.water.density * c.ice_thickness; }
+
+// A box in a rotated frame: local x in [0, a], y in [-b/2, b/2], z in [-t, 0],
+// world = R local + origin.
+ConvexPolyhedron rotated_slab(const Mat3& R, const Vec3& origin, double a, double b, double t) {
+  return ConvexPolyhedron::box(Vec3(0, -b / 2, -t), Vec3(a, b / 2, 0)).transformed(R, origin);
+}
+
+}  // namespace
+
+SheetMesh case_mesh(const Case& c) {
+  SheetMesh mesh;
+  if (!c.mesh.file.empty()) {
+    mesh = read_mesh(c.mesh.file);
+    if (std::abs(mesh.thickness - c.ice_thickness) > 1e-9 * c.ice_thickness)
+      throw Error("mesh '" + c.mesh.file + "' has thickness " + fmt(mesh.thickness) + " m but the case's ice.thickness is " +
+                  fmt(c.ice_thickness) + " m");
+    return mesh;
+  }
+  const Outline outline = c.mesh.shape == "rect"   ? rect_outline(c.mesh.width, c.mesh.length)
+                          : c.mesh.shape == "disc" ? disc_outline(c.mesh.radius)
+                                                   : ring_outline(c.mesh.inner_radius, c.mesh.radius);
+  return make_sheet_mesh(outline, c.mesh.options);
+}
+
+namespace {
+// A mesh region by name, or else a select_cells predicate.
+std::vector<int> region_cells(const SheetMesh& mesh, const std::string& region, const char* key) {
+  const auto it = mesh.regions.find(region);
+  if (it != mesh.regions.end()) return it->second;
+  try {
+    return select_cells(mesh, region);
+  } catch (const Error& e) {
+    std::string names;
+    for (const auto& [name, cells] : mesh.regions) names += (names.empty() ? "" : ", ") + name;
+    throw Error(std::string("key '") + key + "' = '" + region + "' is neither a mesh region (" +
+                (names.empty() ? "the mesh has none" : names) + ") nor a cell predicate: " + e.what());
+  }
+}
+}  // namespace
+
+std::vector<int> driven_cells(const Case& c, const SheetMesh& mesh) {
+  std::vector<int> out;
+  if (!c.drive.enabled) return out;
+  if (!c.drive.region.empty()) {
+    out = region_cells(mesh, c.drive.region, "drive.region");
+  } else {
+    const Extent e = extent_of(mesh);
+    const double tol = 1e-9 * std::max(1.0, e.x_max - e.x_min);
+    for (int i = 0; i < mesh.cell_count(); ++i) {
+      const auto& cell = mesh.cells[static_cast<size_t>(i)];
+      bool take = false;
+      if (c.drive.band > 0) {
+        take = mesh.cell_centroid(i).x() >= e.x_max - c.drive.band;
+      } else {
+        for (const auto& v : cell) take = take || v.x() >= e.x_max - tol;
+      }
+      if (take) out.push_back(i);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  if (out.empty()) throw Error("the drive selects no cells (drive.band / drive.region); set drive.enabled = false to push nothing");
+  for (int i : out)
+    if (i < 0 || i >= mesh.cell_count()) throw Error("drive region has cell " + std::to_string(i) + " outside the mesh");
+  return out;
+}
+
+Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
+  if (mesh.cells.empty()) throw Error("the mesh has no cells");
+  if (std::abs(mesh.thickness - c.ice_thickness) > 1e-9 * c.ice_thickness)
+    throw Error("the mesh has thickness " + fmt(mesh.thickness) + " m but the case's ice.thickness is " +
+                fmt(c.ice_thickness) + " m");
+  Model m;
+  m.ice_density = c.ice_density;
+  m.ice_thickness = c.ice_thickness;
+  m.gravity = c.gravity;
+  m.drive_velocity = c.drive.enabled ? Vec3(c.drive.speed * c.drive.direction) : Vec3::Zero();
+  m.dt = c.dt;
+  m.beam_material = c.beams;
+  m.contact = c.contact;
+  m.water = c.water;
+  m.switches.gravity = c.gravity > 0;
+  m.switches.water = c.water.enabled;
+  m.switches.fracture = c.fracture;
+  m.switches.contact = c.contact_enabled;
+
+  const double h = c.ice_thickness, draft = draft_of(c);
+  // The floating position; the moving sheet may start raised by initial_heave.
+  const double z_bottom = c.water.surface_z - draft, z_sheet = z_bottom + c.initial_heave;
+  const Extent e = extent_of(mesh);
+
+  // Ice elements: body i = cell i.
+  const std::vector<int> driven = driven_cells(c, mesh);
+  std::vector<char> is_driven(mesh.cells.size(), 0);
+  for (int i : driven) is_driven[static_cast<size_t>(i)] = 1;
+  std::vector<char> is_held(mesh.cells.size(), 0);
+  if (!c.hold_region.empty())
+    for (int i : region_cells(mesh, c.hold_region, "hold.region")) {
+      if (is_driven[static_cast<size_t>(i)]) throw Error("cell " + std::to_string(i) + " is both driven and held (drive / hold.region)");
+      is_held[static_cast<size_t>(i)] = 1;
+    }
+  for (size_t i = 0; i < mesh.cells.size(); ++i)
+    add_body(m, ConvexPolyhedron::prism(mesh.cells[i], z_sheet, z_sheet + h), c.ice_density,
+             is_driven[i] ? BodyKind::driven : is_held[i] ? BodyKind::fixed : BodyKind::dynamic, BodyRole::ice);
+  for (int k = 0; k < mesh.beam_count(); ++k)
+    add_beam(m, mesh.beam_cells[static_cast<size_t>(k)][0], mesh.beam_cells[static_cast<size_t>(k)][1], mesh.beam_section(k));
+
+  auto add_structure = [&](const std::string& name, StructureType type, double width,
+                           const std::vector<ConvexPolyhedron>& parts, BodyRole role) {
+    Structure s;
+    s.name = name;
+    s.type = type;
+    s.width = width;
+    const int index = static_cast<int>(m.structures.size());
+    for (const auto& p : parts) {
+      const int id = add_body(m, p, c.ice_density, BodyKind::fixed, role);
+      m.structure_of[static_cast<size_t>(id)] = index;
+      s.bodies.push_back(id);
+    }
+    m.structures.push_back(std::move(s));
+  };
+
+  // Structures at the x_min end. Each is placed so that its surface is
+  // `gap` in front of the ice edge at the depth of the ice bottom.
+  const double sheet_width = e.y_max - e.y_min;
+  for (const StructureSpec& st : c.structures) {
+    const double top = c.water.surface_z + st.top, bottom = c.water.surface_z + st.bottom;
+    const double width = st.width > 0 ? st.width : sheet_width;
+    if (st.type == StructureType::inclined_plane) {
+      const double a = st.angle_deg * pi / 180, ta = std::tan(a);
+      // Surface: x(z) = x_edge - gap - (z - z_bottom) / tan(a), rising towards -x.
+      const double x_top = e.x_min - st.gap - (top - z_bottom) / ta;
+      const Vec3 down(std::cos(a), 0, -std::sin(a)), across(0, 1, 0), normal(std::sin(a), 0, std::cos(a));
+      Mat3 R;
+      R.col(0) = down, R.col(1) = across, R.col(2) = normal;
+      const double slope_length = (top - bottom) / std::sin(a);
+      add_structure(st.name, st.type, width, {rotated_slab(R, Vec3(x_top, st.y, top), slope_length, width, st.thickness)},
+                    BodyRole::structure);
+    } else if (st.type == StructureType::wall) {
+      const double face = e.x_min - st.gap;
+      add_structure(st.name, st.type, width,
+                    {ConvexPolyhedron::box(Vec3(face - st.thickness, st.y - width / 2, bottom), Vec3(face, st.y + width / 2, top))},
+                    BodyRole::structure);
+    } else {  // cone: upward-breaking (radius shrinks upwards), a faceted frustum
+      const double a = st.angle_deg * pi / 180, ta = std::tan(a);
+      auto radius = [&](double z) { return st.waterline_radius - (z - c.water.surface_z) / ta; };
+      // Facets tangent to the true cone; one facet faces +x, towards the sheet.
+      const double x_axis = st.centred ? st.x : e.x_min - st.gap - radius(z_bottom);
+      const double stretch = 1.0 / std::cos(pi / st.segments);
+      std::vector<Vec3> pts;
+      for (int k = 0; k < st.segments; ++k) {
+        const double t = 2 * pi * (k + 0.5) / st.segments;
+        for (double z : {bottom, top})
+          pts.emplace_back(x_axis + stretch * radius(z) * std::cos(t), st.y + stretch * radius(z) * std::sin(t), z);
+      }
+      add_structure(st.name, st.type, 2 * st.waterline_radius, {ConvexPolyhedron::from_points(pts)}, BodyRole::structure);
+    }
+  }
+
+  // Static ice cover beside the moving strip (fixed boxes at the same draft),
+  // from `ahead` past the sheet's edge (beside the structures) to its far end.
+  if (c.ice_cover.enabled) {
+    const double gap = c.ice_cover.gap > 0 ? c.ice_cover.gap : h;
+    const double x0 = e.x_min - c.ice_cover.ahead;
+    const double length = e.x_max - x0, piece = length / c.ice_cover.blocks;
+    for (int side = 0; side < 2; ++side) {
+      const double y0 = side == 0 ? e.y_max + gap : e.y_min - gap - c.ice_cover.width;
+      std::vector<ConvexPolyhedron> parts;
+      for (int k = 0; k < c.ice_cover.blocks; ++k)
+        parts.push_back(ConvexPolyhedron::box(Vec3(x0 + k * piece, y0, z_bottom),
+                                              Vec3(x0 + (k + 1) * piece, y0 + c.ice_cover.width, z_bottom + h)));
+      add_structure(side == 0 ? "ice_cover_left" : "ice_cover_right", StructureType::ice_cover, length, parts,
+                    BodyRole::ice_cover);
+    }
+  }
+
+  finalize(m);
+
+  if (summary) {
+    *summary = SceneSummary{};
+    summary->ice_bodies = mesh.cell_count();
+    summary->driven_bodies = static_cast<int>(driven.size());
+    for (auto r : m.role) {
+      if (r == BodyRole::ice_cover) ++summary->cover_bodies;
+      if (r == BodyRole::structure) ++summary->structure_bodies;
+    }
+    summary->beams = m.beam_count();
+    summary->element_size = mesh.element_size();
+    summary->draft = draft;
+    summary->sheet_x_min = e.x_min, summary->sheet_x_max = e.x_max;
+    summary->sheet_y_min = e.y_min, summary->sheet_y_max = e.y_max;
+  }
+  return m;
+}
+
+std::vector<Vec3> external_forces(const Case& c, const SheetMesh& mesh, const Model& m) {
+  std::vector<Vec3> f;
+  if (c.loads.empty()) return f;
+  f.assign(static_cast<size_t>(m.body_count()), Vec3::Zero());
+  for (size_t k = 0; k < c.loads.size(); ++k) {
+    const std::string key = "loads." + std::to_string(k) + ".region";
+    const auto cells = region_cells(mesh, c.loads[k].region, key.c_str());
+    if (cells.empty()) throw Error("key '" + key + "' = '" + c.loads[k].region + "' selects no cells");
+    for (int i : cells) f[static_cast<size_t>(i)] += c.loads[k].force / static_cast<double>(cells.size());
+  }
+  return f;
+}
+
+TimeStepChoice choose_time_step(const Case& c, Model& m, bool force) {
+  TimeStepChoice t;
+  t.limit = stable_time_step(m);
+  if (!(t.limit > 0) || !std::isfinite(t.limit)) {
+    // Nothing limits the step (no beams, no contact): use the case's dt or a frame interval fraction.
+    t.limit = std::numeric_limits<double>::infinity();
+    if (c.dt > 0) {
+      t.dt = c.dt;
+    } else {
+      throw Error("no stable time step limit (no beams or contacts): set time.dt explicitly");
+    }
+  } else if (c.dt > 0) {
+    t.dt = c.dt;
+    if (t.dt > t.limit && !force)
+      throw Error("time.dt = " + fmt(c.dt) + " s is above the stable limit " + fmt(t.limit) + " s (estimate, " +
+                  fmt(c.dt / t.limit) + " x the limit); use a smaller dt, \"auto\" (" + fmt(c.safety_factor) +
+                  " x the limit) or --force");
+  } else {
+    t.automatic = true;
+    t.dt = c.safety_factor * t.limit;
+  }
+  m.dt = t.dt;
+  return t;
+}
+
+}  // namespace ice

@@ -1,0 +1,358 @@
+// Broad phase + narrow phase + gather on small hand-built scenes: the pairs
+// found equal a brute-force search, forces balance, structure loads are the
+// reaction of the ice, bonded pairs do not contact, results do not depend
+// on the thread count.
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <random>
+#include <set>
+
+#include "scene.hpp"
+
+using namespace ice;
+using ice::test::put_body;
+using ice::test::size_workspace;
+
+namespace {
+
+Mat3 random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  Quat q(g(rng), g(rng), g(rng), g(rng));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+// n random rotated boxes (sizes 0.1 - 0.3 m) and one big fixed plate below.
+void random_pile(Model& m, State& s, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double L = 0.25 * std::cbrt(double(n));
+  for (int i = 0; i < n; ++i) {
+    const Vec3 half(0.05 + 0.1 * u(rng), 0.05 + 0.1 * u(rng), 0.02 + 0.05 * u(rng));
+    const ConvexPolyhedron b = ConvexPolyhedron::box(-half, half);
+    put_body(m, s, b.transformed(random_rotation(rng), Vec3(L * u(rng), L * u(rng), 0.1 + L * u(rng))), 930.0,
+             BodyKind::dynamic, BodyRole::ice);
+  }
+  m.structures.push_back(Structure{"plate", StructureType::wall, {}, 1.0});
+  const int p = put_body(m, s, ConvexPolyhedron::box(Vec3(-1, -1, -0.5), Vec3(L + 1, L + 1, 0.12)), 0.0,
+                         BodyKind::fixed, BodyRole::structure, 0);
+  m.structures[0].bodies.push_back(p);
+  m.dt = 1e-5;
+}
+
+std::set<std::pair<int, int>> brute_force_touching(const Model& m, const State& s) {
+  std::vector<ConvexPolyhedron> world;
+  for (int i = 0; i < m.body_count(); ++i)
+    world.push_back(m.shape[i].transformed(s.orientation[i].toRotationMatrix(), s.position[i]));
+  std::set<std::pair<int, int>> out;
+  for (int a = 0; a < m.body_count(); ++a)
+    for (int b = a + 1; b < m.body_count(); ++b) {
+      if (m.kind[a] == BodyKind::fixed && m.kind[b] == BodyKind::fixed) continue;
+      const Overlap o = intersect(world[a], world[b]);
+      if (!o.empty() && o.area > 0.0) out.insert({a, b});
+    }
+  return out;
+}
+
+std::set<std::pair<int, int>> found(const State& s) {
+  std::set<std::pair<int, int>> out;
+  for (const auto& p : s.contacts) out.insert({p.a, p.b});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("broad + narrow phase find exactly the overlapping pairs, across skin rebuilds") {
+  Model m;
+  State s;
+  random_pile(m, s, 300, 7);
+  Workspace w;
+  size_workspace(m, w);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < m.body_count(); ++i)
+    if (m.kind[i] == BodyKind::dynamic) {
+      s.velocity[i] = 0.5 * Vec3(g(rng), g(rng), g(rng));
+      s.angular_velocity[i] = 2.0 * Vec3(g(rng), g(rng), g(rng));
+    }
+  const double dt = 2e-3;
+  std::int64_t rebuilds_before = 0;
+  for (int stepno = 0; stepno < 25; ++stepno) {
+    broad_phase(m, s, w);
+    contact_forces(m, s, w);
+    const auto expected = brute_force_touching(m, s);
+    REQUIRE(expected.size() > 20);
+    CHECK(found(s) == expected);
+    // Move the bodies kinematically (no forces): translation and rotation.
+    for (int i = 0; i < m.body_count(); ++i) {
+      if (m.kind[i] != BodyKind::dynamic) continue;
+      s.position[i] += dt * s.velocity[i];
+      const Vec3 th = dt * s.angular_velocity[i];
+      s.orientation[i] = (Quat(Eigen::AngleAxisd(th.norm(), th.normalized())) * s.orientation[i]).normalized();
+    }
+    if (stepno == 0) rebuilds_before = w.contact.rebuilds;
+  }
+  // The skin did its work: fewer rebuilds than steps, but more than one.
+  CHECK(w.contact.rebuilds > rebuilds_before);
+  CHECK(w.contact.rebuilds < 25);
+}
+
+TEST_CASE("contact forces balance; the structure load is the reaction of the ice") {
+  Model m;
+  State s;
+  random_pile(m, s, 120, 11);
+  Workspace w;
+  size_workspace(m, w);
+  for (int i = 0; i < m.body_count(); ++i)
+    if (m.kind[i] == BodyKind::dynamic) s.velocity[i] = Vec3(0.01 * i, -0.02, 0.003 * (i % 7));
+  // Two steps so the tangential springs and viscous parts are non-zero.
+  for (int k = 0; k < 2; ++k) {
+    if (k > 0)
+      for (int i = 0; i < m.body_count(); ++i) s.position[i] += m.dt * s.velocity[i];
+    broad_phase(m, s, w);
+    contact_forces(m, s, w);
+  }
+  size_workspace(m, w);
+  gather_contacts(m, s, w);
+  Vec3 f = Vec3::Zero(), mo = Vec3::Zero(), fice = Vec3::Zero(), mice = Vec3::Zero();
+  double scale = 0.0;
+  for (int i = 0; i < m.body_count(); ++i) {
+    f += w.force[i];
+    mo += s.position[i].cross(w.force[i]) + w.torque[i];
+    scale += w.force[i].norm();
+    if (m.role[i] == BodyRole::ice) {
+      fice += w.force[i];
+      mice += s.position[i].cross(w.force[i]) + w.torque[i];
+    }
+  }
+  REQUIRE(scale > 1.0);
+  CHECK(f.norm() < 1e-12 * scale);
+  CHECK(mo.norm() < 1e-11 * scale);
+  REQUIRE(s.structure_force.size() == 1);
+  REQUIRE(s.structure_force[0].norm() > 1.0);
+  CHECK((s.structure_force[0] + fice).norm() < 1e-9 * s.structure_force[0].norm());
+  CHECK((s.structure_moment[0] + mice).norm() < 1e-9 * (s.structure_moment[0].norm() + scale));
+}
+
+TEST_CASE("bonded pairs do not contact until their beam breaks") {
+  Model m;
+  State s;
+  put_body(m, s, ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(1, 1, 0.1)), 930, BodyKind::dynamic, BodyRole::ice);
+  put_body(m, s, ConvexPolyhedron::box(Vec3(0.999, 0, 0), Vec3(2, 1, 0.1)), 930, BodyKind::dynamic, BodyRole::ice);
+  Beam beam;
+  beam.a = 0, beam.b = 1;
+  m.beams.push_back(beam);
+  m.body_beam_start = {0, 1, 2};
+  m.body_beams = {0, 0};
+  m.dt = 1e-5;
+  s.bond = {BondState::intact};
+  Workspace w;
+  size_workspace(m, w);
+  broad_phase(m, s, w);
+  contact_forces(m, s, w);
+  CHECK(s.contacts.empty());
+  s.bond[0] = BondState::cohesive;
+  contact_forces(m, s, w);
+  CHECK(s.contacts.empty());
+  s.bond[0] = BondState::broken;
+  contact_forces(m, s, w);
+  REQUIRE(s.contacts.size() == 1);
+  gather_contacts(m, s, w);
+  // Overlap 1 mm x 1 m x 0.1 m: k_n V = E/h x 1e-4 m^3 is far above the
+  // plastic limit, so the push is sigma_p x 0.1 m^2 along x.
+  CHECK(w.force[1].x() == Approx(40e3 * 0.1).epsilon(1e-9));
+  CHECK(std::abs(w.force[1].y()) < 1e-9);
+}
+
+TEST_CASE("same bits for one and two threads") {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Model m;
+    State s;
+    random_pile(m, s, 200, 5);
+    Workspace w;
+    size_workspace(m, w);
+    for (int i = 0; i < m.body_count(); ++i)
+      if (m.kind[i] == BodyKind::dynamic) s.velocity[i] = Vec3(0.1 * std::sin(i), 0.1 * std::cos(i), -0.05);
+    for (int k = 0; k < 3; ++k) {
+      book_pending_contact_energy(m, s, w);  // the ledger, as step() books it before the broad phase
+      broad_phase(m, s, w);
+      contact_forces(m, s, w);
+      for (int i = 0; i < m.body_count(); ++i) s.position[i] += m.dt * s.velocity[i];
+    }
+    size_workspace(m, w);
+    gather_contacts(m, s, w);
+    std::vector<double> out;
+    for (int i = 0; i < m.body_count(); ++i)
+      for (int k = 0; k < 3; ++k) out.push_back(w.force[i][k]), out.push_back(w.torque[i][k]);
+    out.push_back(s.energy.contact_elastic);
+    out.push_back(s.energy.friction);
+    out.push_back(s.energy.contact_damping);
+    out.push_back(s.energy.contact_plastic);
+    return out;
+  };
+  const int saved = omp_get_max_threads();
+  const auto one = run(1);
+  const auto two = run(2);
+  omp_set_num_threads(saved);
+  REQUIRE(one.size() == two.size());
+  bool same = true;
+  for (std::size_t i = 0; i < one.size(); ++i) same = same && std::memcmp(&one[i], &two[i], sizeof(double)) == 0;
+  CHECK(same);
+}
+
+TEST_CASE("time step limit follows the slab contact frequency") {
+  // A square slab h thick: omega^2 = 2 k_n A / m = 2 E / (rho h^2).
+  Model m;
+  State s;
+  const double h = 0.045;
+  put_body(m, s, ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(0.2, 0.2, h)), 930, BodyKind::dynamic, BodyRole::ice);
+  m.contact.damping_ratio = 0.0;
+  const double omega = std::sqrt(2.0 * 70e6 / h / (930 * h));
+  CHECK(contact_time_step_limit(m) == Approx(2.0 / omega).epsilon(1e-12));
+  m.contact.damping_ratio = 0.75;
+  CHECK(contact_time_step_limit(m) == Approx(0.5 * 2.0 / omega).epsilon(1e-12));
+}
+
+TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apart while overlapping") {
+  // A 0.2 x 0.2 x 0.05 m block pressed face down into a fixed floor by
+  // prescribed positions.
+  Model m;
+  State s;
+  const int floor = put_body(m, s, ConvexPolyhedron::box(Vec3(-1, -1, -0.5), Vec3(1, 1, 0)), 0.0, BodyKind::fixed,
+                             BodyRole::structure, 0);
+  m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
+  const int block = put_body(m, s, ConvexPolyhedron::box(Vec3(-0.1, -0.1, 0), Vec3(0.1, 0.1, 0.05)), 930,
+                             BodyKind::dynamic, BodyRole::ice);
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  Workspace w;
+  size_workspace(m, w);
+  const ContactCoefficients c = contact_coefficients(m);
+  const double A = 0.04, dy = c.plastic_limit / c.normal_stiffness;
+  const double z0 = s.position[block].z();
+  auto push_to = [&](double depth) {
+    s.position[block].z() = z0 - depth;
+    broad_phase(m, s, w);
+    contact_forces(m, s, w);
+    return s.structure_force[0].z() * -1.0;  // force on the floor, downwards
+  };
+  CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
+  CHECK(push_to(3.0 * dy) == Approx(c.plastic_limit * A).epsilon(1e-9));  // yields: cut 2 dy off the block
+  REQUIRE(s.contacts.size() == 1);
+  CHECK(s.contacts[0].cut_body == 1);
+  CHECK(s.contacts[0].plastic_volume == Approx(2.0 * dy * A).epsilon(1e-9));
+  CHECK(push_to(3.0 * dy) == Approx(c.plastic_limit * A).epsilon(1e-9));  // same place: elastic at the cap
+  CHECK_FALSE(w.contact.slot[0].result.yielded);
+  CHECK(push_to(2.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-6));  // elastic unloading
+  CHECK(push_to(1.5 * dy) == 0.0);  // apart, still overlapping: history kept
+  REQUIRE(s.contacts.size() == 1);
+  CHECK(s.contacts[0].cut_body == 1);
+  CHECK(push_to(2.75 * dy) == Approx(0.75 * c.plastic_limit * A).epsilon(1e-6));  // reloads elastically
+  CHECK(push_to(-1e-3) == 0.0);  // separated: the cut is forgotten
+  CHECK(s.contacts.empty());
+  CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
+}
+
+namespace {
+
+// Ice contact coefficients as in the validation case (E = 70 MPa, h = 0.045 m),
+// then the broad phase and one contact call at the bodies' positions.
+void first_contact_call(Model& m, State& s, Workspace& w) {
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  size_workspace(m, w);
+  broad_phase(m, s, w);
+  contact_forces(m, s, w);
+}
+
+}  // namespace
+
+TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the overlap starts") {
+  // A long fixed beam (2 x 0.1 x 0.1 m, turned 45 degrees about its axis so
+  // that an edge points down, then sloped by 5-15 degrees) pressed 2-10 mm
+  // into the top of a 0.2 x 0.2 x 0.045 m ice block. The beam's lowest
+  // point is far off the block, so along the cut's normal the overlap
+  // starts well above where the two bodies' extents start to overlap.
+  // After the call that crushes, the same positions again must find the
+  // pair in contact at 90-100 % of its cap k_n V_e = sigma_p A_e, not
+  // crushing: the cut went to the root of V_e - y A_e. (Regula falsi from
+  // where the extents meet did not reach it in 8 probes: the cut removed
+  // nothing and the pair crushed on every step without a record.)
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    Model m;
+    State s;
+    const ConvexPolyhedron block = ConvexPolyhedron::box(Vec3(-0.1, -0.1, -0.0225), Vec3(0.1, 0.1, 0.0225));
+    put_body(m, s, block, 930, BodyKind::dynamic, BodyRole::ice);
+    const double slope = (5.0 + 10.0 * u(rng)) * pi / 180.0, turn = 2.0 * pi * u(rng);
+    const double depth = 0.002 + 0.008 * u(rng);
+    const Mat3 R = (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * Eigen::AngleAxisd(slope, Vec3::UnitY()) *
+                    Eigen::AngleAxisd(pi / 4, Vec3::UnitX()))
+                       .toRotationMatrix();
+    // The beam's lower edge runs along x through the origin of its frame,
+    // sloping down towards +x: it passes depth below the block's top at the
+    // block's centre and leaves it far below at its far end.
+    const double half = 0.1 / std::sqrt(2.0);
+    const ConvexPolyhedron beam = ConvexPolyhedron::box(Vec3(-0.5, -0.05, -0.05), Vec3(1.5, 0.05, 0.05))
+                                      .transformed(R, Vec3(0, 0, 0.0225 - depth) + R * Vec3(0, 0, half));
+    m.structures.push_back(Structure{"beam", StructureType::wall, {}, 1.0});
+    m.structures[0].bodies.push_back(put_body(m, s, beam, 0.0, BodyKind::fixed, BodyRole::structure, 0));
+    Workspace w;
+    first_contact_call(m, s, w);
+    INFO("trial " << trial << ": slope " << slope << " rad, depth " << depth << " m");
+    REQUIRE(s.contacts.size() == 1);
+    REQUIRE(w.contact.slot[0].result.yielded);
+    contact_forces(m, s, w);
+    REQUIRE(s.contacts.size() == 1);
+    const ContactCoefficients c = contact_coefficients(m);
+    const ContactPair& h = s.contacts[0];
+    CHECK(h.cut_body == 0);  // the ice block
+    CHECK_FALSE(w.contact.slot[0].result.yielded);
+    // The elastic overlap under the cut, recomputed (the pair's stored
+    // volume is capped).
+    Plane cut;
+    cut.normal = s.orientation[0].toRotationMatrix() * h.cut_normal;
+    cut.offset = h.cut_offset + cut.normal.dot(s.position[0]);
+    const ConvexPolyhedron ice_block = m.shape[0].transformed(s.orientation[0].toRotationMatrix(), s.position[0]);
+    const ConvexPolyhedron beam_now = m.shape[1].transformed(s.orientation[1].toRotationMatrix(), s.position[1]);
+    const Overlap e = intersect_cut(ice_block, beam_now, cut, true);
+    REQUIRE(e.area > 0.0);
+    const double share = c.normal_stiffness * e.volume / (c.plastic_limit * e.area);
+    CHECK(share >= 0.9 - 1e-9);
+    CHECK(share <= 1.0 + 1e-6);
+  }
+}
+
+TEST_CASE("a crushed flat is cut parallel to the face that presses on it") {
+  // Two ice blocks stacked face on face, the upper one 0.05 m aside and
+  // pressed 5 mm in: the overlap's normal leans off the vertical through
+  // the lower block's side face inside the upper one, but the cut must be
+  // exactly parallel to the pressing face (a tilt of 1e-3 rad over 0.2 m
+  // is eight yield depths: a sliver would be left in contact).
+  Model m;
+  State s;
+  const ConvexPolyhedron box = ConvexPolyhedron::box(Vec3(-0.1, -0.1, -0.0225), Vec3(0.1, 0.1, 0.0225));
+  put_body(m, s, box, 930, BodyKind::dynamic, BodyRole::ice);
+  put_body(m, s, box.transformed(Mat3::Identity(), Vec3(0.05, 0.0, 0.045 - 0.005)), 930, BodyKind::dynamic,
+           BodyRole::ice);
+  Workspace w;
+  first_contact_call(m, s, w);
+  REQUIRE(s.contacts.size() == 1);
+  REQUIRE(w.contact.slot[0].result.yielded);
+  const ContactPair& h = s.contacts[0];
+  REQUIRE(h.cut_body >= 0);
+  const int cb = h.cut_body == 0 ? h.a : h.b;
+  const Vec3 normal = s.orientation[cb].toRotationMatrix() * h.cut_normal;
+  const Overlap full = intersect(m.shape[0].transformed(Mat3::Identity(), s.position[0]),
+                                 m.shape[1].transformed(Mat3::Identity(), s.position[1]));
+  INFO("overlap normal " << (full.area_vector_a / full.area).transpose() << ", cut normal " << normal.transpose());
+  CHECK(std::abs((full.area_vector_a / full.area).z()) < 1.0 - 1e-4);  // the overlap's normal does lean
+  CHECK(std::abs(std::abs(normal.z()) - 1.0) < 1e-12);
+  CHECK(std::abs(normal.x()) < 1e-12);
+  CHECK(std::abs(normal.y()) < 1e-12);
+}
