@@ -3,7 +3,7 @@
 # Makefile next to this script made:  report.sh OUT LOWPASS RUN_DIR...
 # Each RUN_DIR is OUT/e<elements>_s<seed> with fl.stats.json (low-pass),
 # fl_raw.stats.json, fl.png and max_load.png; OUT has envelope.csv,
-# envelope.runs.csv and envelope.png. Paper values: PHYSICS.md section 7.
+# envelope.runs.csv and envelope.png. Paper values: docs/theory.md, "The validation case".
 set -euo pipefail
 
 OUT=${1:?usage: report.sh OUT LOWPASS RUN_DIR...}
