@@ -40,12 +40,15 @@ void beam_forces(const Model& m, State& s, Workspace& w) {
       beam_section_stresses(c, d, g, end_a, end_b);
       if (criterion(end_a, m.beam_material) >= 1.0 || criterion(end_b, m.beam_material) >= 1.0) {
         // Replaced by a cohesive link that starts rigid: it carries this
-        // force and softens from here (cohesive.cpp).
+        // force and softens from here (cohesive.cpp). U_f is the energy of
+        // opening and sliding alone: axial shortening is carried, never
+        // softened.
+        const double opening = d.u < 0.0 ? energy - 0.5 * ge.N * d.u : energy;
         s.bond[k] = BondState::cohesive;
         auto& coh = s.cohesive[k];
         coh = {};
-        coh[0] = energy;                                   // U_f
-        coh[1] = energy > 0.0 ? c.fracture_energy / energy : 1.0;  // n_f = G_f b h / U_f
+        coh[0] = opening;                                            // U_f
+        coh[1] = opening > 0.0 ? c.fracture_energy / opening : 1.0;  // n_f = G_f b h / U_f
         coh[2] = 1.0;                                      // r_max
         ++failures;
       }
