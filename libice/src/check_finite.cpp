@@ -6,7 +6,7 @@
 
 #include "ice/step.hpp"
 #include "ice/time_step.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

@@ -19,6 +19,7 @@ void contact_forces(const Model& m, State& s, Workspace& w);    // contact/narro
 void water_forces(const Model& m, State& s, Workspace& w);      // physics/water.cpp
 void gravity_forces(const Model& m, State& s, Workspace& w);    // physics/gravity.cpp
 void gather_forces(const Model& m, State& s, Workspace& w);     // physics/gather.cpp (contacts via gather_contacts)
+void contact_damping(const Model& m, State& s, Workspace& w);   // contact/damping.cpp (final contact forces)
 void integrate_bodies(const Model& m, State& s, Workspace& w);  // physics/integrate.cpp
 void record_energy(const Model& m, State& s, Workspace& w);     // physics/record.cpp (contacts via
                                                                 // record_contact_energy)

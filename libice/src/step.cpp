@@ -10,7 +10,8 @@ namespace ice {
 
 const char* stage_name(int stage) {
   static const char* names[stage_count] = {"drive", "broadphase", "beams", "cohesive", "contact",
-                                           "water", "gravity", "gather", "integrate", "record"};
+                                           "water", "gravity", "gather", "contact_damping",
+                                           "integrate", "record"};
   return stage >= 0 && stage < stage_count ? names[stage] : "?";
 }
 
@@ -52,6 +53,7 @@ void step(const Model& m, State& s, Workspace& w) {
   if (water) run_stage(w, stage_water, [&] { water_forces(m, s, w); });
   run_stage(w, stage_gravity, [&] { gravity_forces(m, s, w); });
   run_stage(w, stage_gather, [&] { gather_forces(m, s, w); });
+  if (m.switches.contact) run_stage(w, stage_contact_damping, [&] { contact_damping(m, s, w); });
   run_stage(w, stage_integrate, [&] { integrate_bodies(m, s, w); });
   run_stage(w, stage_record, [&] { record_energy(m, s, w); });
   check_finite(m, s, w);

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "ice/step.hpp"
+#include "ice/time_step.hpp"
 #include "verification/contact_support.hpp"
 #include "verification/lattice.hpp"
 

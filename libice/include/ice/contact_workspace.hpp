@@ -24,6 +24,7 @@ struct ContactCoefficients {
   double normal_damping = 0.0;        // c_n [N s/m^3]; 0: from zeta per pair
   double plastic_limit = 0.0;         // sigma_p [Pa]
   double tangential_stiffness = 0.0;  // k_t [N/m]
+  double tangential_damping = 0.0;    // c_t [N s/m]; 0: from zeta per pair
   double friction_ice_ice = 0.0;      // mu, also ice - ice cover
   double friction_ice_structure = 0.0;
   double skin = 0.0;                  // [m]
@@ -44,6 +45,7 @@ struct PairForce {
   // uses record_contact_energy's mid-step velocities instead.)
   double damping = 0.0, plastic = 0.0, friction = 0.0, stored = 0.0;
   Vec3 tangential = Vec3::Zero();     // tangential part of force_b [N]
+  Vec3 tangential_damping = Vec3::Zero();  // its dashpot part (0 while sliding) [N]
   double spring_energy_change = 0.0;  // of the tangential spring this step [J]
   double elastic_energy_change = 0.0; // of the normal elastic energy this step [J]
   bool yielded = false;               // k_n V exceeded sigma_p A: crushing this step
@@ -68,15 +70,23 @@ struct ContactSlot {
   Vec3 torque_b = Vec3::Zero();
   Vec3 point = Vec3::Zero();     // overlap centroid [m]
   Vec3 arm_a = Vec3::Zero(), arm_b = Vec3::Zero();  // point - centroid of a, b [m]
-  Vec3 relative_velocity = Vec3::Zero();            // of b's material w.r.t. a's at the point, used by the force [m/s]
-  PairForce result;
-  ContactPair history;
+  Vec3 relative_velocity = Vec3::Zero();            // of b's material w.r.t. a's at the point, lagged [m/s]
+  Vec3 damping_velocity = Vec3::Zero();             // the same at the step's mid-velocity estimate [m/s]
+  Overlap overlap;               // the elastic overlap (empty for a crushed-only pair)
+  double reduced_mass = 0.0;     // [kg]
+  double friction = 0.0;         // mu of the pair
+  PairForce result;              // provisional (lagged damping) after contact_forces, final after contact_damping
+  ContactPair history;           // before this step's update until contact_damping updates it
   std::uint8_t active = 0;       // touching this step (force may still be 0)
   // Kept across steps while the candidate list stands: proves cheaply that
   // a crushed pair still overlaps only in crushed volume (geometry.hpp).
   // Scratch: a witness only saves work, results do not depend on it.
   CrushedOnlyWitness witness;
   std::uint8_t witness_wait = 0;  // steps to go before the next search after one found none
+  // Chatter watch (diagnostic): the pair's last normal relative speed and
+  // for how many steps in a row its sign has flipped (contact/damping.cpp).
+  float chatter_speed = 0.0f;
+  std::uint8_t chatter_flips = 0;
 };
 
 // Contact scratch data, a member of Workspace (not part of a checkpoint:
@@ -105,10 +115,28 @@ struct ContactWorkspace {
   std::vector<std::int64_t> live_order;      // the live candidates in the order the narrow phase takes them
   std::vector<std::uint8_t> need_world;      // per body: in a live candidate (its world shape is brought up to date)
   bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
+  // Contact damping at the step's time level (contact/damping.cpp): per body.
+  std::vector<Vec3> force_without_contacts, torque_without_contacts;  // gathered forces before the contacts
+  std::vector<Vec3> mid_velocity, mid_angular_velocity;  // the mid-step velocity estimate [m/s], [rad/s]
+  std::vector<Eigen::Matrix<double, 6, 6>> body_damping; // D = M + dt/2 sum c g g^T (lower half)
+  std::vector<std::uint8_t> damped_body;                 // has a damped contact this step
   // Counters (diagnostics and benchmarks).
   std::int64_t rebuilds = 0;
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
   std::int64_t witnessed = 0;  // of the clipped: crushed-only pairs proved so by their witness
+  // Pairs whose normal relative speed (above chatter_speed_floor) has
+  // flipped sign at every one of the last chatter_flip_steps steps: the
+  // signature of a contact graph stepped beyond its stable limit
+  // (docs/theory.md, "Time step"). This step's count, and the largest so far.
+  std::int64_t chattering_pairs = 0, most_chattering_pairs = 0;
 };
+
+// The chatter watch's thresholds: a pair chatters when its normal relative
+// speed exceeds chatter_speed_floor [m/s] and has changed sign at each of
+// chatter_flip_steps consecutive steps. A stable mode turns by less than
+// 2 asin(omega dt / 2) < pi per step, so its sign cannot flip at every step
+// for long; a mode beyond the limit (omega dt > 2) flips at every step.
+inline constexpr double chatter_speed_floor = 1e-4;
+inline constexpr int chatter_flip_steps = 8;
 
 }  // namespace ice

@@ -18,6 +18,8 @@
 
 namespace ice {
 
+struct State;
+
 enum class BodyKind : std::uint8_t { dynamic = 0, driven = 1, fixed = 2 };
 enum class BodyRole : std::uint8_t { ice = 0, ice_cover = 1, structure = 2 };
 
@@ -41,6 +43,7 @@ struct ContactParams {
   double normal_damping = 0.0;        // c_n [N s/m^3]; 0: from damping_ratio per pair (docs/theory.md)
   double plastic_limit = 40e3;        // sigma_p [Pa]
   double tangential_stiffness = 0.0;  // k_t [N/m]; 0: derived (docs/theory.md)
+  double tangential_damping = 0.0;    // c_t [N s/m]; 0: 2 zeta sqrt(k_t m_r) per pair (docs/theory.md)
   double friction_ice_ice = 0.34;     // mu [-]
   double friction_ice_structure = 0.07;
   double skin = 0.0;                  // Verlet skin [m]; 0: derived from element size
@@ -171,6 +174,10 @@ struct Model {
   std::vector<std::int32_t> face_loop_start, face_loop;
   std::vector<PrismShape> prism;             // per body
   int driven_count = 0;                      // number of driven bodies
+  // The plan extent (x, y) of every body at t = 0 [m]: the tank, whose
+  // cover reaches its walls. A dynamic body whose centroid is outside it
+  // has left the tank (escaped_bodies).
+  Vec2 tank_min = Vec2::Zero(), tank_max = Vec2::Zero();
   double initial_buoyancy_potential = 0.0;   // [J], so ledger potentials start at 0
   FailureCriterion failure_criterion = nullptr;  // nullptr: mixed_mode_failure
 
@@ -199,5 +206,9 @@ int add_beam(Model& m, int a, int b, const BeamSection& section);
 // Derived data: adjacency, beam moduli (calibration), damping coefficients,
 // contact parameters from the material. Call once after the last add_*.
 void finalize(Model& m);
+
+// Dynamic bodies whose centroid has left the tank (Model::tank_min /
+// tank_max) in plan, above or below the cover: ice lost from the case.
+int escaped_bodies(const Model& m, const State& s);
 
 }  // namespace ice

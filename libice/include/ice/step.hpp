@@ -3,7 +3,8 @@
 // (MuJoCo's engine_forward):
 //   drive -> contact ledger and broad phase (when the Verlet skin is used up)
 //   -> beams & failure -> cohesive links -> contacts -> water -> gravity
-//   -> gather per body -> integrate -> record (loads, energies)
+//   -> gather per body -> contact damping at the step's time level
+//   -> integrate -> record (loads, energies)
 //   -> finite-value check.
 // The time step's size: ice/time_step.hpp.
 #pragma once

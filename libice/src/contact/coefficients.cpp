@@ -27,6 +27,7 @@ ContactCoefficients contact_coefficients(const Model& m) {
     const double nu = m.beam_material.poisson_ratio;
     c.tangential_stiffness = c.normal_stiffness * c.contact_length * c.contact_length * 2.0 * (1.0 - nu) / (2.0 - nu);
   }
+  c.tangential_damping = p.tangential_damping;
   c.friction_ice_ice = p.friction_ice_ice;
   c.friction_ice_structure = p.friction_ice_structure;
   if (p.skin > 0.0) {
@@ -49,9 +50,20 @@ ContactCoefficients contact_coefficients(const Model& m) {
     c.skin = n > 0 ? 0.2 * sum / n : 0.0;
   }
   if (c.normal_stiffness < 0 || c.damping_ratio < 0 || c.plastic_limit <= 0 || c.tangential_stiffness < 0 ||
-      c.friction_ice_ice < 0 || c.friction_ice_structure < 0 || c.normal_damping < 0 || c.skin < 0)
+      c.friction_ice_ice < 0 || c.friction_ice_structure < 0 || c.normal_damping < 0 || c.skin < 0 ||
+      c.tangential_damping < 0)
     throw Error("contact: negative parameter (or plastic_limit <= 0) in contact parameters");
   return c;
+}
+
+double normal_damping_coefficient(const ContactCoefficients& c, double area, double reduced_mass) {
+  return c.normal_damping > 0.0 ? c.normal_damping * area
+                                : 2.0 * c.damping_ratio * std::sqrt(c.normal_stiffness * area * reduced_mass);
+}
+
+double tangential_damping_coefficient(const ContactCoefficients& c, double reduced_mass) {
+  return c.tangential_damping > 0.0 ? c.tangential_damping
+                                    : 2.0 * c.damping_ratio * std::sqrt(c.tangential_stiffness * reduced_mass);
 }
 
 double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b) {

@@ -3,10 +3,12 @@
 //                      the slots are overwritten (stage_broadphase)
 //   broad_phase.cpp    candidate pairs from AABBs with a Verlet skin (stage_broadphase)
 //   narrow_phase.cpp   contact_forces: history match, cull, exact overlaps,
-//                      structure loads (stage_contact)
+//                      provisional forces (stage_contact)
 //   force_law.cpp      pair_force: one pair's normal, viscous and friction force
 //   crush.cpp          crush: moves a crushed body's cut plane to the plastic cap
 //   gather.cpp         gather_contacts: the slots into per-body forces (stage_gather)
+//   damping.cpp        contact_damping: the dashpots at the step's mid-velocity,
+//                      final forces, histories, structure loads (stage_contact_damping)
 //   ledger.cpp         record_contact_energy: this step's dissipation (stage_record)
 //   coefficients.cpp   contact_coefficients, pair_friction
 // Switched off by Switches::contact. (The functions are not named
@@ -36,13 +38,20 @@ void broad_phase(const Model& m, State& s, Workspace& w);
 // or an external change of positions).
 void invalidate_broadphase(ContactWorkspace& cw);
 
-// Contact forces for every candidate pair into per-pair slots, contact
-// history update (tangential springs, plastic volume), loads on structures
-// (s.structure_force / s.structure_moment) and the stored contact energy
-// contact_elastic. Needs the broad phase built (broad_phase) and the last
-// call's dissipation booked (record_contact_energy or
-// book_pending_contact_energy).
+// Overlaps and provisional contact forces (dashpots at the lagged
+// velocity) for every candidate pair into per-pair slots, and the crushing
+// cuts. Needs the broad phase built (broad_phase) and the last call's
+// dissipation booked (record_contact_energy or book_pending_contact_energy).
+// contact_damping then makes the final forces, the history update
+// (tangential springs, plastic volume), the loads on structures
+// (s.structure_force / s.structure_moment) and the stored contact energy.
 void contact_forces(const Model& m, State& s, Workspace& w);
+// After gather: estimates the step's mid velocities with the contact
+// dashpots taken implicitly, evaluates every touching pair again with them
+// (final forces, history update), puts the final forces in w.force /
+// w.torque, and takes the loads on structures and the stored contact
+// energy from them (damping.cpp).
+void contact_damping(const Model& m, State& s, Workspace& w);
 
 // Adds the per-pair contact forces to w.force / w.torque in a fixed order
 // (identical results for any thread count).
@@ -64,6 +73,11 @@ void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const s
 // Friction coefficient of a body pair: ice_structure when either body is a
 // structure, otherwise ice_ice (ice - ice and ice - ice cover).
 double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b);
+// The pair's viscous coefficients [N s/m]: normal c_n A, or derived
+// 2 zeta sqrt(k_n A m_r) (the damping ratio of the linearised spring k_n A
+// with the reduced mass m_r); tangential c_t, or derived 2 zeta sqrt(k_t m_r).
+double normal_damping_coefficient(const ContactCoefficients& c, double area, double reduced_mass);
+double tangential_damping_coefficient(const ContactCoefficients& c, double reduced_mass);
 
 // One pair's force law, separated from the bookkeeping so it can be tested
 // on its own. Inputs: the elastic overlap of A and B (the overlap with the
@@ -78,6 +92,13 @@ double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b)
 // volume contact between two convex bodies (docs/theory.md, "Contact").
 PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
                      double reduced_mass, double friction, double dt, ContactPair& history);
+// The same with the dashpots taken at damping_velocity (the relative
+// velocity at the step's time level, estimated by contact_damping) while
+// the tangential spring moves by relative_velocity dt (the lagged velocity
+// of the leapfrog, the displacement of the last step).
+PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
+                     const Vec3& damping_velocity, double reduced_mass, double friction, double dt,
+                     ContactPair& history);
 
 // Moves the crushed body's cut plane (h.cut_*) to where the elastic overlap
 // left is at the plastic cap, after a step where pair_force yielded

@@ -1,7 +1,7 @@
 // One pair's contact force law (docs/theory.md, "Contact"): elastic k_n V
 // capped at sigma_p A (the excess is crushed), a viscous part c_n dV/dt, and
-// a tangential spring capped at mu f_n; with the pair's stored energies for
-// the ledger. Separated from the bookkeeping so it can be tested on its own.
+// a tangential spring with a dashpot in parallel, capped at mu f_n; with the
+// pair's stored energies for the ledger. Separated from the bookkeeping so it can be tested on its own.
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +11,11 @@ namespace ice {
 
 PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
                      double reduced_mass, double friction, double dt, ContactPair& h) {
+  return pair_force(c, o, relative_velocity, relative_velocity, reduced_mass, friction, dt, h);
+}
+
+PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3& relative_velocity,
+                     const Vec3& damping_velocity, double reduced_mass, double friction, double dt, ContactPair& h) {
   PairForce r;
   const double kt = c.tangential_stiffness;
   if (!(o.volume > 0.0) || !(o.area > 0.0)) {
@@ -46,12 +51,12 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
     }
   }
   const double f_el = kn * ve;
-  const double vn = relative_velocity.dot(n);  // > 0: separating
-  // Viscous part c_n dV/dt with dV/dt = -A vn. Derived c_n gives the
-  // damping ratio zeta of the linearised contact spring k_n A with the
-  // pair's reduced mass: c_n A = 2 zeta sqrt(k_n A m).
-  const double f_v = c.normal_damping > 0.0 ? -c.normal_damping * A * vn
-                                            : -2.0 * c.damping_ratio * std::sqrt(kn * A * reduced_mass) * vn;
+  // Viscous part c_n dV/dt with dV/dt = -A vn, at the damping velocity
+  // (the step's mid-velocity estimate, contact/damping.cpp). Derived c_n
+  // gives the damping ratio zeta of the linearised contact spring k_n A
+  // with the pair's reduced mass: c_n A = 2 zeta sqrt(k_n A m).
+  const double vn = damping_velocity.dot(n);  // > 0: separating
+  const double f_v = -normal_damping_coefficient(c, A, reduced_mass) * vn;
   const double f_n = std::clamp(f_el + f_v, 0.0, sp * A);
   r.normal = f_n;
   r.elastic = f_el;
@@ -66,22 +71,34 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
   const double e = kn * ve * ve / (2.0 * A);
 
   // Tangential spring: rotate into the current contact plane keeping its
-  // length, add -k_t v_t dt, cap at mu f_n (dynamic Coulomb).
+  // length, add -k_t v_t dt (the displacement increment: lagged velocity);
+  // a dashpot -c_t v_t in parallel at the damping velocity; the sum capped
+  // at mu f_n (dynamic Coulomb). While the pair slides the spring carries
+  // the whole capped force and the dashpot none.
   Vec3 ft = h.tangential_spring;
   const double len = ft.norm();
   ft -= ft.dot(n) * n;
   const double plen = ft.norm();
   ft = plen > 0.0 ? Vec3(ft * (len / plen)) : Vec3::Zero();
-  const Vec3 vt = relative_velocity - vn * n;
-  Vec3 trial = ft - kt * dt * vt;
+  const Vec3 vt = relative_velocity - relative_velocity.dot(n) * n;
+  const Vec3 vt_damp = damping_velocity - vn * n;
+  Vec3 spring = ft - kt * dt * vt;
+  Vec3 dashpot = -tangential_damping_coefficient(c, reduced_mass) * vt_damp;
+  Vec3 trial = spring + dashpot;
   const double cap = friction * f_n;
   const double tl = trial.norm();
-  if (tl > cap) trial *= tl > 0.0 ? cap / tl : 0.0;
+  if (tl > cap) {
+    trial *= tl > 0.0 ? cap / tl : 0.0;
+    spring = trial;
+    dashpot.setZero();
+  }
   const double u_old = kt > 0.0 ? len * len / (2.0 * kt) : 0.0;
-  const double u_new = kt > 0.0 ? trial.squaredNorm() / (2.0 * kt) : 0.0;
-  // Work done on the pair's bodies is ft . v_t dt; what the spring did not
-  // store was dissipated by slip (>= 0 by construction).
-  r.friction = -trial.dot(vt) * dt - (u_new - u_old);
+  const double u_new = kt > 0.0 ? spring.squaredNorm() / (2.0 * kt) : 0.0;
+  // Work done on the pair's bodies by the spring is spring . v_t dt; what
+  // the spring did not store was dissipated by slip (>= 0 by construction).
+  r.friction = -spring.dot(vt) * dt - (u_new - u_old);
+  r.damping += -dashpot.dot(vt_damp) * dt;
+  r.tangential_damping = dashpot;
 
   r.elastic_energy_change = e - e_old;
   r.plastic_step = r.yielded || h.cut_moved || h.cut_body >= 0;
@@ -90,7 +107,7 @@ PairForce pair_force(const ContactCoefficients& c, const Overlap& o, const Vec3&
   r.spring_energy_change = u_new - u_old;
   r.force_b = f_n * n + trial;
   r.stored = e + u_new;
-  h.tangential_spring = trial;
+  h.tangential_spring = spring;
   h.plastic_volume += r.excess_volume;
   h.previous_volume = ve;
   h.previous_area = A;

@@ -2,10 +2,10 @@
 // dissipation from the work the integrator really did with each pair's
 // force, using the mean of the velocities before and after the step, less
 // what the pair's springs stored:
-//   damping  += (f_n - f_el) (-v_n) dt
+//   damping  += (f_n - f_el) (-v_n) dt - f_t,dashpot . v_t dt
 //   plastic  += f_el (-v_n) dt - dE_el        in steps where the pair crushed
 //                                             (and the step after: the cut moved)
-//   friction += -f_t . v_t dt - dU_t
+//   friction += -(f_t - f_t,dashpot) . v_t dt - dU_t
 // so the ledger closes by construction; in elastic steps the small
 // mismatch between f_el (-v_n) dt and dE_el is integration error and stays
 // in the residual.
@@ -31,9 +31,10 @@ void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const s
     if (!velocities_are_mid) vrel = 0.5 * (vrel + slot.relative_velocity);
     const PairForce& r = slot.result;
     const double vn = vrel.dot(r.normal_dir);
-    damping += (r.normal - r.elastic) * (-vn) * dt;
+    const Vec3 vt = vrel - vn * r.normal_dir;
+    damping += (r.normal - r.elastic) * (-vn) * dt - r.tangential_damping.dot(vt) * dt;
     if (r.plastic_step) plastic += r.elastic * (-vn) * dt - r.elastic_energy_change;
-    friction += -r.tangential.dot(vrel - vn * r.normal_dir) * dt - r.spring_energy_change;
+    friction += -(r.tangential - r.tangential_damping).dot(vt) * dt - r.spring_energy_change;
   }
   s.energy.contact_damping += damping;
   s.energy.contact_plastic += plastic;

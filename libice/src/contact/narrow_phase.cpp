@@ -152,8 +152,9 @@ void order_live_candidates(ContactWorkspace& cw) {
     if (cw.live[k]) cw.live_order[start[cw.live[k] - 1]++] = k;
 }
 
-// The exact overlap of each live candidate, its force (pair_force) and,
-// when it yields, the crushed body's new cut (crush): into the pair's slot.
+// The exact overlap of each live candidate, its provisional force
+// (pair_force) and, when it yields, the crushed body's new cut (crush): into
+// the pair's slot.
 void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
   const ContactCoefficients& c = cw.coeff;
   const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
@@ -255,8 +256,17 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
     auto inverse_mass = [&](int i) { return m.kind[i] != BodyKind::fixed && m.mass[i] > 0.0 ? 1.0 / m.mass[i] : 0.0; };
     const double inv = inverse_mass(a) + inverse_mass(b);
     const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
-    slot.result = pair_force(c, o, vrel, reduced, pair_friction(m, c, a, b), dt, h);
+    // Provisional force, with the dashpots at the lagged velocity, on a copy
+    // of the history: contact_damping evaluates the pair again at the
+    // step's mid-velocity estimate and makes the history's one update.
+    // (Whether the pair crushes depends on its elastic part alone.)
+    const double mu = pair_friction(m, c, a, b);
+    ContactPair provisional = h;
+    slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
     if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
+    slot.overlap = o;
+    slot.reduced_mass = reduced;
+    slot.friction = mu;
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
@@ -274,42 +284,12 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
   cw.witnessed += witnessed;
 }
 
-void store_pairs_and_structure_loads(const Model& m, State& s, const ContactWorkspace& cw) {
-  const std::size_t nstruct = m.structures.size();
-  const int n = m.body_count();
-  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
-  // History, loads on structures and energy terms, in candidate order.
-  s.contacts.clear();
-  double stored = 0.0;
-  const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
-  for (std::int64_t k = 0; k < ncand; ++k) {
-    if (!cw.slot_active[k]) continue;
-    const ContactSlot& slot = cw.slot[k];
-    s.contacts.push_back(slot.history);
-    stored += slot.result.stored;
-    if (have_structure_of) {
-      const ContactCandidate& cd = cw.candidates[k];
-      const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
-      if (sa >= 0 && sa < static_cast<int>(nstruct)) {
-        s.structure_force[sa] -= slot.force_b;
-        s.structure_moment[sa] += slot.point.cross(-slot.force_b);
-      }
-      if (sb >= 0 && sb < static_cast<int>(nstruct)) {
-        s.structure_force[sb] += slot.force_b;
-        s.structure_moment[sb] += slot.point.cross(slot.force_b);
-      }
-    }
-  }
-  s.energy.contact_elastic = stored;
-}
-
 }  // namespace
 
 void contact_forces(const Model& m, State& s, Workspace& w) {
-  const std::size_t nstruct = m.structures.size();
-  s.structure_force.assign(nstruct, Vec3::Zero());
-  s.structure_moment.assign(nstruct, Vec3::Zero());
   if (!m.switches.contact) {
+    s.structure_force.assign(m.structures.size(), Vec3::Zero());
+    s.structure_moment.assign(m.structures.size(), Vec3::Zero());
     s.contacts.clear();
     s.energy.contact_elastic = 0.0;
     return;
@@ -320,8 +300,6 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   cull_candidates(m, s, cw);
   order_live_candidates(cw);
   narrow_loop(m, s, cw);
-  store_pairs_and_structure_loads(m, s, cw);
-  cw.energy_pending = true;
 }
 
 }  // namespace ice

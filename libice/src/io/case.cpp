@@ -31,7 +31,7 @@ const char* const defaults_text = R"({
             "calibrate": false, "fracture": true},
   "contact": {"enabled": true, "normal_stiffness": 0.0, "contact_length": 0.0, "damping_ratio": 0.75,
               "normal_damping": 0.0, "plastic_limit": 40.0e3, "tangential_stiffness": 0.0,
-              "friction_ice_ice": 0.34, "friction_ice_structure": 0.07, "skin": 0.0},
+              "tangential_damping": 0.0, "friction_ice_ice": 0.34, "friction_ice_structure": 0.07, "skin": 0.0},
   "water": {"enabled": true, "density": 1000.0, "drag_coefficient": 1.0, "surface_z": 0.0},
   "gravity": 9.81,
   "time": {"dt": "auto", "safety_factor": 0.5, "duration": 330.0},
@@ -364,6 +364,7 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   ct.normal_damping = c.non_negative(r, "contact.normal_damping", "normal damping [N s/m^3] (0: from damping ratio)");
   ct.plastic_limit = c.positive(r, "contact.plastic_limit", "plastic limit [Pa]");
   ct.tangential_stiffness = c.non_negative(r, "contact.tangential_stiffness", "tangential stiffness [N/m] (0: derived)");
+  ct.tangential_damping = c.non_negative(r, "contact.tangential_damping", "tangential damping [N s/m] (0: from damping ratio)");
   ct.friction_ice_ice = c.non_negative(r, "contact.friction_ice_ice", "friction coefficient");
   ct.friction_ice_structure = c.non_negative(r, "contact.friction_ice_structure", "friction coefficient");
   ct.skin = c.non_negative(r, "contact.skin", "Verlet skin [m] (0: derived)");

@@ -3,7 +3,7 @@
 // (docs/theory.md, "Beams" and "Failure and cohesive softening").
 #include "ice/workspace.hpp"
 #include "physics/beam_kinematics.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

@@ -19,7 +19,7 @@
 
 #include "ice/workspace.hpp"
 #include "physics/beam_kinematics.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

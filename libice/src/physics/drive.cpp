@@ -2,7 +2,7 @@
 // bodies and time integration").
 // Also caches each body's rotation matrix for the stages of this step.
 #include "ice/workspace.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

@@ -1,9 +1,10 @@
 // Gather the per-interaction force slots per body in a fixed order (CSR
 // adjacency, beams in increasing index), so the sums are identical for any
-// thread count; then the contacts (gather_contacts) and external loads.
+// thread count; then external loads and the contacts' provisional forces
+// (gather_contacts).
 #include "contact/contact.hpp"
 #include "ice/workspace.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 
@@ -27,7 +28,6 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
     w.force[i] = f;
     w.torque[i] = t;
   }
-  if (m.switches.contact) gather_contacts(m, s, w);
   if (!s.external_force.empty()) {
     for (int i = 0; i < n; ++i)
       if (m.kind[i] == BodyKind::dynamic) w.force[i] += s.external_force[i];
@@ -35,6 +35,12 @@ void gather_forces(const Model& m, State& s, Workspace& w) {
   if (!s.external_torque.empty()) {
     for (int i = 0; i < n; ++i)
       if (m.kind[i] == BodyKind::dynamic) w.torque[i] += s.external_torque[i];
+  }
+  if (m.switches.contact) {
+    // (contact_damping puts the final contact forces in place of these)
+    w.contact.force_without_contacts = w.force;
+    w.contact.torque_without_contacts = w.torque;
+    gather_contacts(m, s, w);
   }
 }
 

@@ -1,7 +1,7 @@
 // Gravity: -m g ez at the centroid of every dynamic body. This stage also
 // starts the per-body force accumulators that stage_gather adds to.
 #include "ice/workspace.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

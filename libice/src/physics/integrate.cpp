@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "ice/workspace.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

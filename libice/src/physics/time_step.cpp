@@ -169,11 +169,16 @@ double stable_time_step(const Model& m) {
 double contact_time_step_limit(const Model& m) {
   if (!m.switches.contact) return std::numeric_limits<double>::infinity();
   const ContactCoefficients c = contact_coefficients(m);
-  // Per moving body: the stiffest contact it can have is a full face pressed
-  // flat (k_n x largest face area) or the tangential spring, against an
-  // equal partner (reduced mass m/2). Central-difference limit 2/omega,
-  // shortened by the damping ratio: 2/omega (sqrt(1 + zeta^2) - zeta).
-  double omega2 = 0.0;
+  // Per moving body: the stiffest its contacts can be is a full face pressed
+  // flat on each side (k_n x largest face area, top and bottom) or the
+  // tangential springs on both. By Gershgorin's theorem on M^-1 K the
+  // stack's top eigenvalue is below 2 x (the body's contact stiffness) / m,
+  // whatever its partners' masses: omega^2 <= 4 k / m, the limit of a long
+  // chain of flat contacts. Central-difference limit 2 / omega. The normal
+  // dashpots are taken at the mid-step velocity (contact/damping.cpp) and
+  // do not shorten it; the tangential ones, at a lagged estimate, shorten
+  // the tangential limit by sqrt(1 + zeta^2) - zeta.
+  double omega2_normal = 0.0, omega2_tangential = 0.0;
   for (int i = 0; i < m.body_count(); ++i) {
     if (!(m.inv_mass[i] > 0.0)) continue;
     const ConvexPolyhedron& p = m.shape[i];
@@ -183,12 +188,15 @@ double contact_time_step_limit(const Model& m) {
       for (std::size_t k = 0; k < f.size(); ++k) s += p.vertices[f[k]].cross(p.vertices[f[(k + 1) % f.size()]]);
       amax = std::max(amax, 0.5 * s.norm());
     }
-    const double k = std::max(c.normal_stiffness * amax, c.tangential_stiffness);
-    omega2 = std::max(omega2, 2.0 * k * m.inv_mass[i]);
+    omega2_normal = std::max(omega2_normal, 4.0 * c.normal_stiffness * amax * m.inv_mass[i]);
+    omega2_tangential = std::max(omega2_tangential, 4.0 * c.tangential_stiffness * m.inv_mass[i]);
   }
-  if (!(omega2 > 0.0)) return std::numeric_limits<double>::infinity();
-  const double zeta = c.normal_damping > 0.0 ? 0.0 : c.damping_ratio;  // fixed c_n: no per-pair ratio
-  return 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double zeta = c.tangential_damping > 0.0 ? 0.0 : c.damping_ratio;  // fixed c_t: no per-pair ratio
+  const double normal = omega2_normal > 0.0 ? 2.0 / std::sqrt(omega2_normal) : inf;
+  const double tangential =
+      omega2_tangential > 0.0 ? 2.0 / std::sqrt(omega2_tangential) * (std::sqrt(1.0 + zeta * zeta) - zeta) : inf;
+  return std::min(normal, tangential);
 }
 
 }  // namespace ice

@@ -9,7 +9,7 @@
 
 #include "ice/workspace.hpp"
 #include "model/water_line.hpp"
-#include "physics/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 

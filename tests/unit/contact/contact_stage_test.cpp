@@ -202,16 +202,21 @@ TEST_CASE("same bits for one and two threads") {
   CHECK(same);
 }
 
-TEST_CASE("time step limit follows the slab contact frequency") {
-  // A square slab h thick: omega^2 = 2 k_n A / m = 2 E / (rho h^2).
+TEST_CASE("time step limit is the chain bound of flat slab contacts, the normal dashpots not shortening it") {
+  // A square slab h thick between two others: omega^2 = 4 k_n A / m =
+  // 4 E / (rho h^2). The tangential springs (k_t = k_n h^2 2(1-nu)/(2-nu))
+  // are softer: their limit, shortened by the damping ratio, is longer.
   Model m;
   State s;
   const double h = 0.045;
   put_body(m, s, ConvexPolyhedron::box(Vec3(0, 0, 0), Vec3(0.2, 0.2, h)), 930, BodyKind::dynamic, BodyRole::ice);
   m.contact.damping_ratio = 0.0;
-  const double omega = std::sqrt(2.0 * 70e6 / h / (930 * h));
+  const double omega = std::sqrt(4.0 * 70e6 / h / (930 * h));
   CHECK(contact_time_step_limit(m) == Approx(2.0 / omega).epsilon(1e-12));
   m.contact.damping_ratio = 0.75;
+  CHECK(contact_time_step_limit(m) == Approx(2.0 / omega).epsilon(1e-12));
+  // A tangential spring as stiff as the normal one: its damped limit governs.
+  m.contact.tangential_stiffness = 70e6 / h * 0.2 * 0.2;
   CHECK(contact_time_step_limit(m) == Approx(0.5 * 2.0 / omega).epsilon(1e-12));
 }
 
