@@ -33,6 +33,7 @@ struct LoadRecord {
   std::vector<std::vector<Vec3>> force;   // [sample][structure]
   std::vector<std::vector<Vec3>> moment;  // [sample][structure]
   std::vector<std::int64_t> broken_beams;
+  std::vector<std::int64_t> escaped_bodies;  // dynamic bodies out of the tank (escaped_bodies); empty in older files
 };
 
 // The energy ledger as (name, value) pairs in a fixed order; the names are

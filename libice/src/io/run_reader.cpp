@@ -183,6 +183,10 @@ LoadRecord RunReader::loads() const {
   r.time.resize(S);
   r.pushed_length.resize(S);
   r.broken_beams.resize(S);
+  if (f.exists("/loads/escaped_bodies")) {
+    r.escaped_bodies = f.read<std::int64_t>("/loads/escaped_bodies");
+    r.escaped_bodies.resize(S);
+  }
   r.force.assign(S, {});
   r.moment.assign(S, {});
   if (structures_ > 0) {

@@ -56,7 +56,7 @@ struct RunWriter::Appenders {
   h5::Appender<std::int64_t> f_step;
   h5::Appender<float> f_position, f_orientation, f_velocity, f_angular, f_damage, f_vertices, f_speed, f_tdamage;
   h5::Appender<double> l_time, l_pushed, l_force, l_moment, l_weight;
-  h5::Appender<std::int64_t> l_step, l_broken;
+  h5::Appender<std::int64_t> l_step, l_broken, l_escaped;
   std::vector<h5::Appender<double>> energy;
   // Vertex positions need the shapes and the per-triangle body.
   std::vector<ConvexPolyhedron> shapes;
@@ -195,6 +195,9 @@ void RunWriter::open_appenders(bool create) {
   make(a.l_moment, "/loads/moment", {ns, 3}, 1024);
   make(a.l_weight, "/loads/supported_weight", {ns}, 1024);
   make(a.l_broken, "/loads/broken_beams", {}, 1024);
+  if (!create && !f.exists("/loads/escaped_bodies"))
+    throw Error("'" + path_ + "' was written by an older icesim (no /loads/escaped_bodies): start the run again");
+  make(a.l_escaped, "/loads/escaped_bodies", {}, 1024);
   energy_names_.clear();
   for (const auto& [name, value] : energy_terms(EnergyLedger{})) {
     energy_names_.push_back(name);
@@ -270,6 +273,7 @@ std::unique_ptr<RunWriter> RunWriter::reopen(const std::string& path, const Mode
   cut_if(a.l_moment, samples, structures);
   cut_if(a.l_weight, samples, structures);
   cut(a.l_broken, samples);
+  cut(a.l_escaped, samples);
   for (auto& e : a.energy) cut(e, samples);
   w->frames_ = frames;
   w->samples_ = samples;
@@ -364,6 +368,8 @@ void RunWriter::write_sample(const Model& m, const State& s) {
     a.l_weight.append(weight.data());
   }
   a.l_broken.append(&s.broken_beams);
+  const std::int64_t escaped = escaped_bodies(m, s);
+  a.l_escaped.append(&escaped);
   const auto terms = energy_terms(s.energy);
   for (size_t k = 0; k < terms.size(); ++k) a.energy[k].append(&terms[k].second);
   ++samples_;

@@ -2,6 +2,7 @@
 // data finalize() computes (docs/theory.md, "Rigid bodies and time
 // integration", "Beams").
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <string>
 
@@ -206,6 +207,16 @@ void finalize(Model& m) {
   m.prism.resize(n);
   for (int i = 0; i < n; ++i) m.prism[i] = prism_shape_of(m.shape[i]);
 
+  // The tank: the plan extent of every body at t = 0.
+  m.tank_min = Vec2::Constant(std::numeric_limits<double>::infinity());
+  m.tank_max = -m.tank_min;
+  for (int i = 0; i < n; ++i)
+    for (const Vec3& v : m.shape[i].vertices) {
+      const Vec2 p = (v + m.initial_position[i]).head<2>();
+      m.tank_min = m.tank_min.cwiseMin(p);
+      m.tank_max = m.tank_max.cwiseMax(p);
+    }
+
   // Beam moduli, optionally calibrated (docs/theory.md, "Beams").
   const double E0 = mat.youngs_modulus;
   const double G0 = E0 / (2.0 * (1.0 + mat.poisson_ratio));
@@ -281,6 +292,20 @@ State initial_state(const Model& m) {
   s.structure_force.assign(m.structures.size(), Vec3::Zero());
   s.structure_moment.assign(m.structures.size(), Vec3::Zero());
   return s;
+}
+
+}  // namespace ice
+
+namespace ice {
+
+int escaped_bodies(const Model& m, const State& s) {
+  int escaped = 0;
+  for (int i = 0; i < m.body_count(); ++i) {
+    if (m.kind[i] != BodyKind::dynamic) continue;
+    const Vec2 p = s.position[i].head<2>();
+    escaped += (p.array() < m.tank_min.array()).any() || (p.array() > m.tank_max.array()).any();
+  }
+  return escaped;
 }
 
 }  // namespace ice
