@@ -65,6 +65,7 @@ struct StackResult {
   double slide = 0.0;       // the top block's displacement along the floor after 2 s [m]
   double drift = 0.0;       // ... of it in the last second [m]
   double rms_normal = 0.0;  // RMS speed along the floor normal over the last 0.5 s [m/s]
+  std::int64_t chattering = 0;  // most pairs the chatter watch flagged in one step
 };
 
 // n blocks on the floor tilted by tilt about y, each turned by twist more
@@ -100,6 +101,7 @@ StackResult run_stack(int n, double twist, double dt, double tilt = 10.0 * pi / 
   r.slide = slide();
   r.drift = std::abs(r.slide - slide_at_1s);
   r.rms_normal = std::sqrt(sum2 / samples);
+  r.chattering = w.contact.most_chattering_pairs;
   return r;
 }
 
@@ -113,6 +115,7 @@ void check_stacks(double twist) {
     CHECK(r.rms_normal < 1e-5);
     CHECK(r.drift < 0.1e-6);
     CHECK(std::abs(r.slide - fine.slide) < 1e-6);
+    CHECK(r.chattering == 0);
   }
 }
 
@@ -175,4 +178,15 @@ TEST_CASE("A raft of three buoyant layers under a floating sheet is quiet at dt 
   INFO("raft: largest horizontal drift " << slide << " m, RMS vertical speed " << rms << " m/s");
   CHECK(slide < 10e-6);
   CHECK(rms < 1e-5);
+}
+
+TEST_CASE("The chatter watch flags a stack stepped beyond its stable limit", "[verification][contact][stack]") {
+  // Three flat blocks at dt = 2.5e-4 s, beyond their stable limit (2.2e-4 s
+  // for a 1-D chain of three with the dashpots at the mid-step velocity,
+  // docs/theory.md): they chatter and slide; at 1e-4 s nothing is flagged
+  // (check_stacks above).
+  const StackResult r = run_stack(3, 0.0, 2.5e-4);
+  INFO("slide " << r.slide << " m, most pairs flagged in one step " << r.chattering);
+  CHECK(r.slide > 1e-3);
+  CHECK(r.chattering > 0);
 }

@@ -18,6 +18,9 @@
 // updated here, and the loads on structures and the stored contact energy
 // are taken from the final forces, all in candidate order. The chatter
 // watch (a diagnostic) also lives here.
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Cholesky>
 
 #include "contact/contact.hpp"
@@ -93,6 +96,17 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
   }
 }
 
+// Updates the pair's chatter watch from its (lagged) normal relative speed;
+// true when it chatters.
+bool watch_chatter(ContactSlot& slot) {
+  const double area = slot.overlap.area;
+  const double vn = area > 0.0 ? slot.relative_velocity.dot(slot.overlap.area_vector_a) / area : 0.0;
+  const bool flipped = std::abs(vn) > chatter_speed_floor && vn * slot.chatter_speed < 0.0;
+  slot.chatter_flips = flipped ? static_cast<std::uint8_t>(std::min(slot.chatter_flips + 1, 255)) : 0;
+  slot.chatter_speed = static_cast<float>(vn);
+  return slot.chatter_flips >= chatter_flip_steps;
+}
+
 // The pair histories, loads on structures and the stored contact energy
 // from the final forces, in candidate order.
 void store_pairs_and_structure_loads(const Model& m, State& s, const ContactWorkspace& cw) {
@@ -134,11 +148,13 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
   const ContactCoefficients& c = cw.coeff;
   const double dt = m.dt;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
-#pragma omp parallel for schedule(dynamic, 64) if (nlive > parallel_threshold)
+  std::int64_t chattering = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : chattering) if (nlive > parallel_threshold)
   for (std::int64_t i = 0; i < nlive; ++i) {
     const std::int64_t k = cw.live_order[i];
     if (!cw.slot_active[k]) continue;
     ContactSlot& slot = cw.slot[k];
+    chattering += watch_chatter(slot);
     const int a = cw.candidates[k].a, b = cw.candidates[k].b;
     slot.damping_velocity = slot.overlap.area > 0.0
                                 ? Vec3(point_velocity(cw, b, slot.arm_b) - point_velocity(cw, a, slot.arm_a))
@@ -149,6 +165,8 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
     slot.torque_a = slot.arm_a.cross(-slot.force_b);
     slot.torque_b = slot.arm_b.cross(slot.force_b);
   }
+  cw.chattering_pairs = chattering;
+  cw.most_chattering_pairs = std::max(cw.most_chattering_pairs, chattering);
   // The bodies' forces with the final contact forces in place of the
   // provisional ones.
   w.force = cw.force_without_contacts;
