@@ -52,6 +52,11 @@ void contact_forces(const Model& m, State& s, Workspace& w);
 // w.torque, and takes the loads on structures and the stored contact
 // energy from them (damping.cpp).
 void contact_damping(const Model& m, State& s, Workspace& w);
+// contact_forces then contact_damping with the contacts as the bodies' only
+// forces (w.force / w.torque end up holding the final contact forces): the
+// contact stages on their own, for tests and benchmarks that run no other
+// force stage.
+void contact_pipeline(const Model& m, State& s, Workspace& w);
 
 // Adds the per-pair contact forces to w.force / w.torque in a fixed order
 // (identical results for any thread count).

@@ -78,7 +78,7 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
       cw.mid_angular_velocity[i].setZero();
       continue;
     }
-    const Mat3& R = w.rotation[i];
+    const Mat3 R = s.orientation[i].toRotationMatrix();  // (as w.rotation: no dependence on the drive stage)
     if (!cw.damped_body[i]) {
       cw.mid_velocity[i] = s.velocity[i] + (0.5 * dt * m.inv_mass[i]) * w.force[i];
       cw.mid_angular_velocity[i] =
@@ -141,6 +141,18 @@ void store_pairs_and_structure_loads(const Model& m, State& s, const ContactWork
 }
 
 }  // namespace
+
+void contact_pipeline(const Model& m, State& s, Workspace& w) {
+  contact_forces(m, s, w);
+  if (!m.switches.contact) return;
+  const std::size_t n = static_cast<std::size_t>(m.body_count());
+  w.force.assign(n, Vec3::Zero());
+  w.torque.assign(n, Vec3::Zero());
+  w.contact.force_without_contacts = w.force;
+  w.contact.torque_without_contacts = w.torque;
+  gather_contacts(m, s, w);
+  contact_damping(m, s, w);
+}
 
 void contact_damping(const Model& m, State& s, Workspace& w) {
   ContactWorkspace& cw = w.contact;

@@ -218,10 +218,18 @@ bool run_loop(const RunOptions& opt, const ResolvedRun& r, std::int64_t end_step
   auto last_flush = clock::now(), last_checkpoint = clock::now();
   bool interrupted = false;
   const std::int64_t first_step = s.step;
+  bool warned_chatter = false;
   try {
     while (s.step < end_step) {
       step(m, s, w);
       ++result.steps;
+      if (w.contact.chattering_pairs > 0 && !warned_chatter) {
+        // Once per run: the count so far is in the summary.
+        log << "icesim: warning: t = " << fmt(s.time) << " s: " << w.contact.chattering_pairs
+            << " contact pairs chatter (normal speed flipping sign at every step): dt = " << fmt(dt)
+            << " s is beyond the stable limit of their contact stack (docs/theory.md, \"Time step\")\n";
+        warned_chatter = true;
+      }
       if (s.step % sample_every == 0) o.writer->write_sample(m, s);
       if (s.step % frame_every == 0) o.writer->write_frame(m, s);
       progress.update(s.time, s.pushed_length, s.broken_beams, s.step - first_step);
@@ -278,7 +286,10 @@ void finish_run(const ResolvedRun& r, bool interrupted, const State& s, const Wo
   double total = 0;
   for (double t : w.stage_seconds) total += t;
   out << "icesim: done: t = " << fmt(s.time) << " s, " << result.steps << " steps, " << s.broken_beams
-      << " broken beams\n"
+      << " broken beams, " << escaped_bodies(r.m, s) << " bodies out of the tank";
+  if (w.contact.most_chattering_pairs > 0)
+    out << ", up to " << w.contact.most_chattering_pairs << " contact pairs chattering in a step";
+  out << "\n"
       << "icesim: wrote '" << o.output << "', '" << fs::path(o.output).replace_extension(".xdmf").string()
       << "' (ParaView) and checkpoint '" << o.checkpoint_path << "'\n";
   if (total > 0) {

@@ -80,7 +80,7 @@ TEST_CASE("broad + narrow phase find exactly the overlapping pairs, across skin 
   std::int64_t rebuilds_before = 0;
   for (int stepno = 0; stepno < 25; ++stepno) {
     broad_phase(m, s, w);
-    contact_forces(m, s, w);
+    contact_pipeline(m, s, w);
     const auto expected = brute_force_touching(m, s);
     REQUIRE(expected.size() > 20);
     CHECK(found(s) == expected);
@@ -111,7 +111,7 @@ TEST_CASE("contact forces balance; the structure load is the reaction of the ice
     if (k > 0)
       for (int i = 0; i < m.body_count(); ++i) s.position[i] += m.dt * s.velocity[i];
     broad_phase(m, s, w);
-    contact_forces(m, s, w);
+    contact_pipeline(m, s, w);
   }
   size_workspace(m, w);
   gather_contacts(m, s, w);
@@ -146,19 +146,23 @@ TEST_CASE("bonded pairs do not contact until their beam breaks") {
   m.body_beam_start = {0, 1, 2};
   m.body_beams = {0, 0};
   m.dt = 1e-5;
+  // No dashpots: at rest the pair's push is the plastic cap alone (with
+  // them, the mid-step velocity the push gives the two bodies would be
+  // damped as well).
+  m.contact.damping_ratio = 0.0;
   s.bond = {BondState::intact};
   Workspace w;
   size_workspace(m, w);
   broad_phase(m, s, w);
-  contact_forces(m, s, w);
+  contact_pipeline(m, s, w);
   CHECK(s.contacts.empty());
   s.bond[0] = BondState::cohesive;
-  contact_forces(m, s, w);
+  contact_pipeline(m, s, w);
   CHECK(s.contacts.empty());
   s.bond[0] = BondState::broken;
-  contact_forces(m, s, w);
+  contact_pipeline(m, s, w);
   REQUIRE(s.contacts.size() == 1);
-  gather_contacts(m, s, w);
+  // (contact_pipeline leaves the contact forces in w.force)
   // Overlap 1 mm x 1 m x 0.1 m: k_n V = E/h x 1e-4 m^3 is far above the
   // plastic limit, so the push is sigma_p x 0.1 m^2 along x.
   CHECK(w.force[1].x() == Approx(40e3 * 0.1).epsilon(1e-9));
@@ -178,7 +182,7 @@ TEST_CASE("same bits for one and two threads") {
     for (int k = 0; k < 3; ++k) {
       book_pending_contact_energy(m, s, w);  // the ledger, as step() books it before the broad phase
       broad_phase(m, s, w);
-      contact_forces(m, s, w);
+      contact_pipeline(m, s, w);
       for (int i = 0; i < m.body_count(); ++i) s.position[i] += m.dt * s.velocity[i];
     }
     size_workspace(m, w);
@@ -229,7 +233,7 @@ TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apar
                              BodyRole::structure, 0);
   m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
   const int block = put_body(m, s, ConvexPolyhedron::box(Vec3(-0.1, -0.1, 0), Vec3(0.1, 0.1, 0.05)), 930,
-                             BodyKind::dynamic, BodyRole::ice);
+                             BodyKind::driven, BodyRole::ice);  // its positions are prescribed
   m.dt = 1e-5;
   m.beam_material.youngs_modulus = 70e6;
   m.ice_thickness = 0.045;
@@ -241,7 +245,7 @@ TEST_CASE("crushing cuts the crushed body: irreversible, elastic unloading, apar
   auto push_to = [&](double depth) {
     s.position[block].z() = z0 - depth;
     broad_phase(m, s, w);
-    contact_forces(m, s, w);
+    contact_pipeline(m, s, w);
     return s.structure_force[0].z() * -1.0;  // force on the floor, downwards
   };
   CHECK(push_to(0.5 * dy) == Approx(0.5 * c.plastic_limit * A).epsilon(1e-9));
@@ -271,7 +275,7 @@ void first_contact_call(Model& m, State& s, Workspace& w) {
   m.ice_thickness = 0.045;
   size_workspace(m, w);
   broad_phase(m, s, w);
-  contact_forces(m, s, w);
+  contact_pipeline(m, s, w);
 }
 
 }  // namespace
@@ -312,7 +316,7 @@ TEST_CASE("a crushing step leaves the elastic overlap at the cap, wherever the o
     INFO("trial " << trial << ": slope " << slope << " rad, depth " << depth << " m");
     REQUIRE(s.contacts.size() == 1);
     REQUIRE(w.contact.slot[0].result.yielded);
-    contact_forces(m, s, w);
+    contact_pipeline(m, s, w);
     REQUIRE(s.contacts.size() == 1);
     const ContactCoefficients c = contact_coefficients(m);
     const ContactPair& h = s.contacts[0];

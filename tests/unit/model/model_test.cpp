@@ -98,3 +98,26 @@ TEST_CASE("initial_state: at rest, all beams intact", "[model]") {
   CHECK(s.bond[0] == BondState::intact);
   CHECK(s.damage[0] == 0.0);
 }
+
+TEST_CASE("escaped_bodies counts the dynamic bodies whose centroid has left the tank's plan extent", "[model]") {
+  // A fixed cover 10 m x 4 m (the tank) and two dynamic blocks on it.
+  Model m;
+  add_body(m, ConvexPolyhedron::box(Vec3(0, 0, -0.045), Vec3(10, 4, 0)), 930.0, BodyKind::fixed, BodyRole::ice_cover);
+  const int a = add_body(m, ConvexPolyhedron::box(Vec3(1, 1, 0), Vec3(1.2, 1.2, 0.045)), 930.0, BodyKind::dynamic,
+                         BodyRole::ice);
+  const int b = add_body(m, ConvexPolyhedron::box(Vec3(9.7, 3.7, 0), Vec3(9.9, 3.9, 0.045)), 930.0,
+                         BodyKind::dynamic, BodyRole::ice);
+  finalize(m);
+  CHECK(m.tank_min.isApprox(Vec2(0, 0)));
+  CHECK(m.tank_max.isApprox(Vec2(10, 4)));
+  State s = initial_state(m);
+  CHECK(escaped_bodies(m, s) == 0);
+  s.position[b] = Vec3(9.99, 3.99, -2.0);  // deep below the cover, still inside in plan
+  CHECK(escaped_bodies(m, s) == 0);
+  s.position[b] = Vec3(9.99, 4.01, -0.5);  // out past the side, under the cover's edge
+  CHECK(escaped_bodies(m, s) == 1);
+  s.position[a] = Vec3(-0.3, 2.0, 0.3);  // out past the end, above the cover
+  CHECK(escaped_bodies(m, s) == 2);
+  s.position[0] = Vec3(20, 20, 0);  // fixed bodies are not counted
+  CHECK(escaped_bodies(m, s) == 2);
+}
