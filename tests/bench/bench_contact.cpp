@@ -17,7 +17,9 @@
 //    the CVT pile;
 //  - BM_NarrowSettledRubblePairsOnly, ...KernelOnly: the same two for a pile
 //    of 1 000 CVT elements dropped into a box and settled by the solver
-//    (about a minute to build, once per process).
+//    (about a minute to build, once per process);
+//  - BM_ContactDampingSettledRubble: the contact damping stage on that pile
+//    (contact_damping: mid-velocity estimate, final force pass, gather).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -179,20 +181,25 @@ Pile make_pile(int n, double gap) {
   return p;
 }
 
-// contact_forces after the ledger booking of the call before, which it did
-// itself before the booking became a stage of its own: the figures time the
-// same work as before.
+// contact_forces (narrow phase, provisional forces, crushing cuts) after
+// the ledger booking of the call before, which it did itself before the
+// booking became a stage of its own: the figures time the same work as
+// before. (Nothing moves between calls, so the pair histories, which
+// contact_damping updates, stay as they are.)
 void contact_call(Pile& p) {
   book_pending_contact_energy(p.m, p.s, p.w);
   contact_forces(p.m, p.s, p.w);
 }
 
-// A pile after its first broad phase and two contact calls: the crushing
-// cuts the first call made are in place, as in a running case.
+// A pile after its first broad phase and two whole contact steps
+// (contact_pipeline): the crushing cuts the first made are in the pair
+// histories, as in a running case.
 Pile ready(Pile p) {
   broad_phase(p.m, p.s, p.w);
-  contact_call(p);
-  contact_call(p);
+  for (int k = 0; k < 2; ++k) {
+    book_pending_contact_energy(p.m, p.s, p.w);
+    contact_pipeline(p.m, p.s, p.w);
+  }
   return p;
 }
 
@@ -375,6 +382,27 @@ void BM_NarrowSettledRubbleKernelOnly(benchmark::State& state) {
   time_kernel_only(state, p);
 }
 BENCHMARK(BM_NarrowSettledRubbleKernelOnly)->Unit(benchmark::kMicrosecond);
+
+// The contact damping stage alone on the settled pile: the mid-velocity
+// estimate (a 6 x 6 Cholesky per body in contact), the force law's final
+// pass, the gather and the loads on structures; items = touching pairs.
+void BM_ContactDampingSettledRubble(benchmark::State& state) {
+  Pile p = settled_rubble();
+  omp_set_num_threads(1);
+  p = ready(std::move(p));
+  book_pending_contact_energy(p.m, p.s, p.w);
+  contact_pipeline(p.m, p.s, p.w);  // slots, and w.force / force_without_contacts sized
+  for (auto _ : state) {
+    contact_damping(p.m, p.s, p.w);
+    benchmark::DoNotOptimize(p.s.structure_force.data());
+  }
+  int damped = 0;
+  for (std::uint8_t d : p.w.contact.damped_body) damped += d;
+  state.counters["touching"] = static_cast<double>(p.s.contacts.size());
+  state.counters["damped_bodies"] = damped;
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.s.contacts.size()));
+}
+BENCHMARK(BM_ContactDampingSettledRubble)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
