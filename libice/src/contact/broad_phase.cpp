@@ -14,6 +14,7 @@
 
 #include "contact/contact.hpp"
 #include "contact/world_shape.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 namespace {
@@ -226,7 +227,7 @@ void broad_phase(const Model& m, State& s, Workspace& w) {
   if (!need) {
     const double half_skin = 0.5 * cw.coeff.skin;
     int over = 0;
-#pragma omp parallel for schedule(static) reduction(max : over)
+#pragma omp parallel for schedule(static) reduction(max : over) if (n > parallel_threshold)
     for (int i = 0; i < n; ++i)
       if (m.kind[i] != BodyKind::fixed && moved_since_rebuild(m, s, cw, i) > half_skin) over = 1;
     need = over != 0;

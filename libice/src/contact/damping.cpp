@@ -78,7 +78,7 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
       cw.mid_angular_velocity[i].setZero();
       continue;
     }
-    const Mat3 R = s.orientation[i].toRotationMatrix();  // (as w.rotation: no dependence on the drive stage)
+    const Mat3& R = w.rotation[i];  // (the drive stage's; contact_pipeline makes its own)
     if (!cw.damped_body[i]) {
       cw.mid_velocity[i] = s.velocity[i] + (0.5 * dt * m.inv_mass[i]) * w.force[i];
       cw.mid_angular_velocity[i] =
@@ -148,6 +148,8 @@ void contact_pipeline(const Model& m, State& s, Workspace& w) {
   const std::size_t n = static_cast<std::size_t>(m.body_count());
   w.force.assign(n, Vec3::Zero());
   w.torque.assign(n, Vec3::Zero());
+  w.rotation.resize(n);
+  for (std::size_t i = 0; i < n; ++i) w.rotation[i] = s.orientation[i].toRotationMatrix();
   w.contact.force_without_contacts = w.force;
   w.contact.torque_without_contacts = w.torque;
   gather_contacts(m, s, w);
@@ -161,7 +163,7 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
   const double dt = m.dt;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
   std::int64_t chattering = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : chattering) if (nlive > parallel_threshold)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : chattering) if (nlive > parallel_pair_threshold)
   for (std::int64_t i = 0; i < nlive; ++i) {
     const std::int64_t k = cw.live_order[i];
     if (!cw.slot_active[k]) continue;

@@ -17,6 +17,7 @@
 
 #include "contact/contact.hpp"
 #include "contact/world_shape.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 
@@ -106,7 +107,7 @@ void cull_candidates(const Model& m, const State& s, ContactWorkspace& cw) {
   // sheet needs none: updating every shape would cost more than all else).
   cw.live.resize(ncand);
   cw.need_world.assign(n, 0);
-#pragma omp parallel for schedule(static) reduction(+ : sphere_rejects)
+#pragma omp parallel for schedule(static) reduction(+ : sphere_rejects) if (ncand > parallel_threshold)
   for (std::int64_t k = 0; k < ncand; ++k) {
     const ContactCandidate& cd = cw.candidates[k];
     const int a = cd.a, b = cd.b;
@@ -127,7 +128,7 @@ void cull_candidates(const Model& m, const State& s, ContactWorkspace& cw) {
     std::atomic_ref<std::uint8_t>(cw.need_world[b]).store(1, std::memory_order_relaxed);
   }
   // (fixed bodies keep the world shapes of the last rebuild)
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i)
     if (cw.need_world[i] && m.kind[i] != BodyKind::fixed) {
       update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
@@ -161,7 +162,8 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
   const double dt = m.dt;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
   std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching, witnessed)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching, witnessed) \
+    if (nlive > parallel_pair_threshold)
   for (std::int64_t i = 0; i < nlive; ++i) {
     const std::int64_t k = cw.live_order[i];
     const ContactCandidate& cd = cw.candidates[k];

@@ -7,4 +7,9 @@ namespace ice {
 // (At 2048 the 1 422-element sheet ran its body stages serially and gained
 // nothing from a second thread; at 512 it runs 1.45x faster on two.)
 inline constexpr int parallel_threshold = 512;
+// The same for loops over contact pairs that reach the exact overlap (about
+// 1 us each): a parallel region pays for itself from a few tens of them.
+// Below it (stacks of a few blocks, unit tests) forking threads every step
+// cost more than the work, and much more on a machine running other jobs.
+inline constexpr int parallel_pair_threshold = 64;
 }  // namespace ice
