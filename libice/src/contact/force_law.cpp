@@ -1,7 +1,8 @@
 // One pair's contact force law (docs/theory.md, "Contact"): elastic k_n V
 // capped at sigma_p A (the excess is crushed), a viscous part c_n dV/dt, and
 // a tangential spring with a dashpot in parallel, capped at mu f_n; with the
-// pair's stored energies for the ledger. Separated from the bookkeeping so it can be tested on its own.
+// pair's stored energies for the ledger. Separated from the bookkeeping so
+// it can be tested on its own.
 #include <algorithm>
 #include <cmath>
 
