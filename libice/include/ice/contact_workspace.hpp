@@ -71,10 +71,7 @@ struct ContactSlot {
   Vec3 point = Vec3::Zero();     // overlap centroid [m]
   Vec3 arm_a = Vec3::Zero(), arm_b = Vec3::Zero();  // point - centroid of a, b [m]
   Vec3 relative_velocity = Vec3::Zero();            // of b's material w.r.t. a's at the point, lagged [m/s]
-  Vec3 damping_velocity = Vec3::Zero();             // the same at the step's mid-velocity estimate [m/s]
   Overlap overlap;               // the elastic overlap (empty for a crushed-only pair)
-  double reduced_mass = 0.0;     // [kg]
-  double friction = 0.0;         // mu of the pair
   PairForce result;              // provisional (lagged damping) after contact_forces, final after contact_damping
   ContactPair history;           // before this step's update until contact_damping updates it
   std::uint8_t active = 0;       // touching this step (force may still be 0)

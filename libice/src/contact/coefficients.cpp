@@ -56,6 +56,12 @@ ContactCoefficients contact_coefficients(const Model& m) {
   return c;
 }
 
+double pair_reduced_mass(const Model& m, int a, int b) {
+  auto inverse_mass = [&](int i) { return m.kind[i] != BodyKind::fixed && m.mass[i] > 0.0 ? 1.0 / m.mass[i] : 0.0; };
+  const double inv = inverse_mass(a) + inverse_mass(b);
+  return inv > 0.0 ? 1.0 / inv : 0.0;
+}
+
 double normal_damping_coefficient(const ContactCoefficients& c, double area, double reduced_mass) {
   return c.normal_damping > 0.0 ? c.normal_damping * area
                                 : 2.0 * c.damping_ratio * std::sqrt(c.normal_stiffness * area * reduced_mass);

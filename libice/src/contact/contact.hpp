@@ -78,6 +78,9 @@ void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const s
 // Friction coefficient of a body pair: ice_structure when either body is a
 // structure, otherwise ice_ice (ice - ice and ice - ice cover).
 double pair_friction(const Model& m, const ContactCoefficients& c, int a, int b);
+// Reduced mass of a body pair for the derived dashpots [kg]: fixed bodies
+// count as infinitely heavy, driven ones with their own mass.
+double pair_reduced_mass(const Model& m, int a, int b);
 // The pair's viscous coefficients [N s/m]: normal c_n A, or derived
 // 2 zeta sqrt(k_n A m_r) (the damping ratio of the linearised spring k_n A
 // with the reduced mass m_r); tangential c_t, or derived 2 zeta sqrt(k_t m_r).

@@ -54,10 +54,11 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
     if (!cw.slot_active[k]) continue;
     const ContactSlot& slot = cw.slot[k];
     if (!slot.active || !(slot.overlap.area > 0.0) || !(slot.overlap.volume > 0.0)) continue;
-    const double cn = normal_damping_coefficient(c, slot.overlap.area, slot.reduced_mass);
+    const int a = cw.candidates[k].a, b = cw.candidates[k].b;
+    const double cn = normal_damping_coefficient(c, slot.overlap.area, pair_reduced_mass(m, a, b));
     if (!(cn > 0.0)) continue;
     const Vec3 normal = slot.overlap.area_vector_a / slot.overlap.area;
-    const int ends[2] = {cw.candidates[k].a, cw.candidates[k].b};
+    const int ends[2] = {a, b};
     const Vec3* arms[2] = {&slot.arm_a, &slot.arm_b};
     for (int e = 0; e < 2; ++e) {
       const int i = ends[e];
@@ -170,11 +171,11 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
     ContactSlot& slot = cw.slot[k];
     chattering += watch_chatter(slot);
     const int a = cw.candidates[k].a, b = cw.candidates[k].b;
-    slot.damping_velocity = slot.overlap.area > 0.0
-                                ? Vec3(point_velocity(cw, b, slot.arm_b) - point_velocity(cw, a, slot.arm_a))
-                                : Vec3::Zero();
-    slot.result = pair_force(c, slot.overlap, slot.relative_velocity, slot.damping_velocity, slot.reduced_mass,
-                             slot.friction, dt, slot.history);
+    const Vec3 damping_velocity = slot.overlap.area > 0.0
+                                      ? Vec3(point_velocity(cw, b, slot.arm_b) - point_velocity(cw, a, slot.arm_a))
+                                      : Vec3::Zero();
+    slot.result = pair_force(c, slot.overlap, slot.relative_velocity, damping_velocity, pair_reduced_mass(m, a, b),
+                             pair_friction(m, c, a, b), dt, slot.history);
     slot.force_b = slot.result.force_b;
     slot.torque_a = slot.arm_a.cross(-slot.force_b);
     slot.torque_b = slot.arm_b.cross(slot.force_b);

@@ -253,11 +253,7 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
     const Vec3 vrel = only_crushed ? Vec3::Zero()
                             : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
                                    (s.velocity[a] + s.angular_velocity[a].cross(ra)));
-    // Reduced mass for the derived damping: fixed bodies count as infinitely
-    // heavy, driven ones with their own mass.
-    auto inverse_mass = [&](int i) { return m.kind[i] != BodyKind::fixed && m.mass[i] > 0.0 ? 1.0 / m.mass[i] : 0.0; };
-    const double inv = inverse_mass(a) + inverse_mass(b);
-    const double reduced = inv > 0.0 ? 1.0 / inv : 0.0;
+    const double reduced = pair_reduced_mass(m, a, b);
     // Provisional force, with the dashpots at the lagged velocity, on a copy
     // of the history: contact_damping evaluates the pair again at the
     // step's mid-velocity estimate and makes the history's one update.
@@ -267,8 +263,6 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
     slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
     if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
     slot.overlap = o;
-    slot.reduced_mass = reduced;
-    slot.friction = mu;
     slot.active = 1;
     cw.slot_active[k] = 1;
     ++touching;
