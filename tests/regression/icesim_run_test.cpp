@@ -167,6 +167,105 @@ TEST_CASE("icesim: interrupted + resumed run is bit-identical to a straight run"
   CHECK(RunReader(d / "split.h5").frame_times().back() <= 0.035 + 1e-12);
 }
 
+TEST_CASE("icesim: a stopped run resumes after its folder is moved, copied or renamed", "[regression][icesim]") {
+  Dir d("icesim_regression_portable_");
+  std::ostringstream sink;
+  const RunResult straight = run_case(options(d, "straight.h5", 0.03, sink));
+  REQUIRE(straight.status == "complete");
+
+  // A stopped run in its own folder.
+  fs::create_directories(d / "a");
+  RunOptions first = options(d, "a/run.h5", 0.03, sink);
+  first.interrupt_after_steps = straight.steps / 2 + 1;
+  REQUIRE(run_case(first).status == "interrupted");
+  const auto resume_in = [&](const std::string& folder) {
+    RunOptions o = options(d, "unused.h5", 0.03, sink);
+    o.case_path.clear();
+    o.output.clear();  // as icesim without -o: the run file beside the checkpoint
+    o.resume = d / (folder + "/run.ckpt.h5");
+    return run_case(o);
+  };
+
+  SECTION("moved") {
+    fs::rename(d / "a", d / "moved");
+    const RunResult r = resume_in("moved");
+    REQUIRE(r.status == "complete");
+    CHECK(r.run_path == (fs::path(d / "moved") / "run.h5").string());
+    require_same_datasets(d / "straight.h5", d / "moved/run.h5", run_sets);
+    require_same_datasets(d / "straight.ckpt.h5", d / "moved/run.ckpt.h5", state_sets);
+    CHECK(!fs::exists(d / "a"));
+  }
+  SECTION("copied, and the original left as it was") {
+    fs::copy(d / "a", d / "copy", fs::copy_options::recursive);
+    const auto before = fs::last_write_time(d / "a/run.h5.partial");
+    REQUIRE(resume_in("copy").status == "complete");
+    require_same_datasets(d / "straight.h5", d / "copy/run.h5", run_sets);
+    CHECK(fs::exists(d / "a/run.h5.partial"));
+    CHECK(!fs::exists(d / "a/run.h5"));
+    CHECK(fs::last_write_time(d / "a/run.h5.partial") == before);
+    CHECK(RunReader(d / "a/run.h5.partial").status() == "interrupted");
+  }
+  SECTION("renamed run file and checkpoint are found by the checkpoint's own record, or refused") {
+    fs::rename(d / "a", d / "b");
+    fs::rename(d / "b/run.h5.partial", d / "b/other.h5.partial");
+    // The checkpoint names run.h5.partial: without it a new run file starts.
+    const RunResult r = resume_in("b");
+    REQUIRE(r.status == "complete");
+    CHECK_THAT(sink.str(), Catch::Contains("no run file beside checkpoint"));
+    CHECK(fs::exists(d / "b/other.h5.partial"));
+  }
+  SECTION("a checkpoint copied alone starts a new run file where it lies, and its loads continue the straight run's") {
+    fs::create_directories(d / "alone");
+    fs::copy_file(d / "a/run.ckpt.h5", d / "alone/run.ckpt.h5");
+    const auto before = fs::last_write_time(d / "a/run.h5.partial");
+    REQUIRE(resume_in("alone").status == "complete");
+    CHECK(fs::last_write_time(d / "a/run.h5.partial") == before);
+    CHECK(!fs::exists(d / "a/run.h5"));
+    // The segment's samples are the straight run's after the checkpoint, bit for bit.
+    const LoadRecord all = RunReader(d / "straight.h5").loads(), segment = RunReader(d / "alone/run.h5").loads();
+    const CheckpointInfo info = read_checkpoint_info(d / "a/run.ckpt.h5");
+    REQUIRE(segment.time.size() + static_cast<size_t>(info.run_samples) == all.time.size());
+    for (size_t k = 0; k < segment.time.size(); ++k) {
+      const size_t j = k + static_cast<size_t>(info.run_samples);
+      REQUIRE(std::memcmp(&segment.time[k], &all.time[j], sizeof(double)) == 0);
+      for (size_t i = 0; i < all.force[j].size(); ++i)
+        REQUIRE(std::memcmp(segment.force[k][i].data(), all.force[j][i].data(), 3 * sizeof(double)) == 0);
+    }
+    require_same_datasets(d / "straight.ckpt.h5", d / "alone/run.ckpt.h5", state_sets);
+  }
+  SECTION("a run file that is not the checkpoint's is refused and left alone") {
+    // Another run of the same case, stopped later: same case, more samples.
+    fs::create_directories(d / "mixed");
+    RunOptions later = options(d, "mixed/run.h5", 0.03, sink);
+    later.interrupt_after_steps = straight.steps / 2 + 40;
+    REQUIRE(run_case(later).status == "interrupted");
+    fs::copy_file(d / "a/run.ckpt.h5", d / "mixed/run.ckpt.h5", fs::copy_options::overwrite_existing);
+    // A segment's file beside a checkpoint of the straight run: its loads
+    // start late, so sample n is not the last before the checkpoint.
+    fs::create_directories(d / "seg");
+    fs::copy_file(d / "a/run.ckpt.h5", d / "seg/run.ckpt.h5");
+    REQUIRE(resume_in("seg").status == "complete");
+    fs::copy_file(d / "a/run.ckpt.h5", d / "seg/early.ckpt.h5");
+    fs::rename(d / "seg/run.h5", d / "seg/run.h5.partial");
+    std::string message;
+    try {
+      RunOptions o = options(d, "unused.h5", 0.03, sink);
+      o.case_path.clear();
+      o.output.clear();
+      o.resume = d / "seg/early.ckpt.h5";
+      run_case(o);
+    } catch (const Error& e) {
+      message = e.what();
+    }
+    CHECK_THAT(message, Catch::Contains("does not belong to checkpoint"));
+    CHECK(RunReader(d / "seg/run.h5.partial").status() == "complete");
+    // The later run's file has the checkpoint's counts and more, from the
+    // same deterministic run: continuing it gives the straight run's bytes.
+    REQUIRE(resume_in("mixed").status == "complete");
+    require_same_datasets(d / "straight.h5", d / "mixed/run.h5", run_sets);
+  }
+}
+
 TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression][icesim]") {
   Dir d("icesim_regression_progress_");
   std::ostringstream sink;

@@ -72,6 +72,7 @@ class RunReader {
 
   // Loads and the energy ledger (same samples; complete samples only).
   LoadRecord loads() const;
+  int sample_count() const { return samples_; }
   std::map<std::string, std::vector<double>> energy() const;
 
  private:

@@ -71,6 +71,38 @@ std::int64_t steps_for(double interval, double dt) {
   return std::max<std::int64_t>(1, std::llround(interval / dt));
 }
 
+// A run file named in a checkpoint, found from where the checkpoint is now:
+// the name is relative to the checkpoint's folder (older checkpoints hold an
+// absolute path: its file name beside the checkpoint).
+std::string beside_checkpoint(const std::string& checkpoint, const std::string& stored) {
+  const fs::path folder = fs::absolute(checkpoint).parent_path();
+  const fs::path p(stored);
+  return (folder / (p.is_absolute() ? p.filename() : p)).lexically_normal().string();
+}
+
+// The run file beside a checkpoint must be the one that wrote it: the same
+// case, at least the checkpoint's frames and samples, and the last of them
+// within one interval before the checkpoint's time (not a later segment or
+// another run of the same case that stopped elsewhere).
+void require_run_file_matches(const std::string& run, const std::string& checkpoint, const CheckpointInfo& ckpt,
+                              const Case& c, const State& s, double dt) {
+  const RunReader r(run);
+  const std::string what = "run file '" + run + "' does not belong to checkpoint '" + checkpoint + "': ";
+  if (r.case_json() != ckpt.case_json) throw Error(what + "its case differs");
+  if (r.frame_count() < ckpt.run_frames || r.sample_count() < ckpt.run_samples)
+    throw Error(what + "it has " + std::to_string(r.frame_count()) + " frames and " + std::to_string(r.sample_count()) +
+                " load samples, the checkpoint needs " + std::to_string(ckpt.run_frames) + " and " +
+                std::to_string(ckpt.run_samples));
+  const auto near_checkpoint = [&](double t, double interval) {
+    const double slack = 1e-9 * std::max(1.0, s.time);
+    return t <= s.time + slack && t > s.time - interval - slack;
+  };
+  if (ckpt.run_frames > 0 && !near_checkpoint(r.frame_times()[static_cast<size_t>(ckpt.run_frames - 1)], steps_for(c.output.frame_interval, dt) * dt))
+    throw Error(what + "its frame " + std::to_string(ckpt.run_frames) + " is not the last before t = " + fmt(s.time) + " s");
+  if (ckpt.run_samples > 0 && !near_checkpoint(r.loads().time[static_cast<size_t>(ckpt.run_samples - 1)], steps_for(c.output.load_interval, dt) * dt))
+    throw Error(what + "its load sample " + std::to_string(ckpt.run_samples) + " is not the last before t = " + fmt(s.time) + " s");
+}
+
 // What the run is: its case, mesh and model with the time step set.
 struct ResolvedRun {
   CheckpointInfo ckpt;  // when resuming
@@ -149,7 +181,7 @@ RunOutputs open_outputs(const RunOptions& opt, const ResolvedRun& r, std::int64_
   const Case& c = r.c;
   const Model& m = r.m;
   RunOutputs o;
-  o.output = opt.resume.empty() || !opt.output.empty() ? opt.output : ckpt.output_path;
+  o.output = opt.resume.empty() || !opt.output.empty() ? opt.output : beside_checkpoint(opt.resume, ckpt.output_path);
   if (o.output.empty()) throw Error("no output file given (-o)");
   check_output_folder(o.output);
   o.partial = o.output + ".partial";
@@ -163,16 +195,23 @@ RunOutputs open_outputs(const RunOptions& opt, const ResolvedRun& r, std::int64_
     if (s.step >= end_step)
       throw Error("checkpoint '" + opt.resume + "' is at t = " + fmt(s.time) + " s, not before the end time " + fmt(t_end) +
                   " s; give a later --until");
-    // Continue the run file: the partial one of an interrupted run, or a
-    // copy of the finished one (kept intact until this run completes).
-    std::string source = ckpt.run_path;
-    if (!fs::exists(source)) source = ckpt.output_path;
-    if (!fs::exists(source))
-      throw Error("checkpoint '" + opt.resume + "': its run file '" + ckpt.run_path + "' (or '" + ckpt.output_path +
-                  "') is gone");
-    if (fs::absolute(source) != fs::absolute(o.partial))
-      fs::copy_file(source, o.partial, fs::copy_options::overwrite_existing);
-    o.writer = RunWriter::reopen(o.partial, m, ckpt.run_frames, ckpt.run_samples, wopt);
+    // Continue the run file beside the checkpoint: the partial one of an
+    // interrupted run, or a copy of the finished one (kept intact until this
+    // run completes). Without one, a new run file starts at the checkpoint.
+    const std::string source = beside_checkpoint(opt.resume, ckpt.run_path), finished = beside_checkpoint(opt.resume, ckpt.output_path);
+    const std::string found = fs::exists(source) ? source : fs::exists(finished) ? finished : "";
+    if (found.empty()) {
+      o.writer = std::make_unique<RunWriter>(o.partial, m, c.resolved_json, wopt);
+      o.writer->write_frame(m, s);
+      o.writer->flush();
+      log << "icesim: no run file beside checkpoint '" << opt.resume << "' ('" << source
+          << "'): starting a new run file '" << o.partial << "' at t = " << fmt(s.time)
+          << " s; the loads before it are in the run file that wrote the checkpoint\n";
+    } else {
+      require_run_file_matches(found, opt.resume, ckpt, c, s, m.dt);
+      if (fs::absolute(found) != fs::absolute(o.partial)) fs::copy_file(found, o.partial, fs::copy_options::overwrite_existing);
+      o.writer = RunWriter::reopen(o.partial, m, ckpt.run_frames, ckpt.run_samples, wopt);
+    }
     log << "icesim: resuming at t = " << fmt(s.time) << " s (step " << s.step << ") from '" << opt.resume << "'\n";
   } else {
     s = initial_state(m);
@@ -189,8 +228,10 @@ void save_checkpoint(RunOutputs& o, const Case& c, double dt, const State& s, Ru
   o.writer->flush();
   CheckpointInfo info;
   info.case_json = c.resolved_json;
-  info.run_path = fs::absolute(o.partial).string();
-  info.output_path = fs::absolute(o.output).string();
+  // Relative to the checkpoint's folder, so that the run folder can move.
+  const fs::path folder = fs::absolute(o.checkpoint_path).parent_path();
+  info.run_path = fs::relative(fs::absolute(o.partial), folder).string();
+  info.output_path = fs::relative(fs::absolute(o.output), folder).string();
   info.run_frames = o.writer->frames();
   info.run_samples = o.writer->samples();
   info.dt = dt;
@@ -266,7 +307,7 @@ bool run_loop(const RunOptions& opt, const ResolvedRun& r, std::int64_t end_step
 // The last checkpoint and the run file's status; a complete run's file gets
 // its final name and its ParaView sidecar, and the summary with the share
 // of each stage in the wall time.
-void finish_run(const ResolvedRun& r, bool interrupted, const State& s, const Workspace& w, RunOutputs& o,
+void finish_run(const RunOptions& opt, const ResolvedRun& r, bool interrupted, const State& s, const Workspace& w, RunOutputs& o,
                 RunResult& result, std::ostream& out, std::ostream& log) {
   save_checkpoint(o, r.c, r.m.dt, s, result);
   o.writer->set_status(interrupted ? "interrupted" : "complete");
@@ -276,7 +317,9 @@ void finish_run(const ResolvedRun& r, bool interrupted, const State& s, const Wo
     result.status = "interrupted";
     result.run_path = o.partial;
     log << "icesim: interrupted at t = " << fmt(s.time) << " s; run so far in '" << o.partial
-        << "', resume with --resume " << o.checkpoint_path << "\n";
+        << "', continue with: icesim --resume " << o.checkpoint_path;
+    if (opt.until > 0) log << " --until " << fmt(opt.until);
+    log << "\n";
     return;
   }
   fs::rename(o.partial, o.output);
@@ -320,7 +363,7 @@ RunResult run_case(const RunOptions& opt) {
   Workspace w;
   const SignalGuard signals;  // until the run is finished and checkpointed
   const bool interrupted = run_loop(opt, r, end_step, t_end, s, w, o, result, log);
-  finish_run(r, interrupted, s, w, o, result, out, log);
+  finish_run(opt, r, interrupted, s, w, o, result, out, log);
   result.state = std::move(s);
   return result;
 }
