@@ -9,9 +9,11 @@
 
 namespace {
 
-void add_common(CLI::App& app, std::string& structure, std::string& plot, std::string& reference, double& resample,
-                double& lowpass, double& contact, ice::EventThresholds& th) {
+void add_common(CLI::App& app, std::string& structure, double& width, std::string& plot, std::string& reference,
+                double& resample, double& lowpass, double& contact, ice::EventThresholds& th) {
   app.add_option("--structure", structure, "Structure to analyse, by name (default: the run's first structure)");
+  app.add_option("--width", width, "Structure width for line loads [m] (default: the run file's); needed for a CSV record (an fl.csv written by icefl) as input")
+      ->check(CLI::PositiveNumber);
   app.add_option("--plot", plot, "Plot file, .png or .svg (needs gnuplot)");
   app.add_option("--reference", reference,
                  "Reference curve to overlay, e.g. an experiment: CSV with columns L [m], F [N]");
@@ -44,11 +46,11 @@ int main(int argc, char** argv) {
   app.set_help_flag("-h,--help", "Print this help and exit");
 
   ice::FLJob job;
-  app.add_option("run", job.run, "icesim run file (run.h5)");
+  app.add_option("run", job.run, "icesim run file (run.h5), or an F-L record CSV written by icefl (with --width)");
   app.add_option("-o,--output", job.output, "F-L record CSV: time_s, L_m, F_N, V_N, Fy_N");
   app.add_flag("--stats", job.stats, "Write <stem>.stats.json and print a summary");
   app.add_flag("--events", job.events, "Write the peak-load events to <stem>.events.csv and <stem>.events.json");
-  add_common(app, job.structure, job.plot, job.reference, job.resample, job.lowpass, job.contact_threshold,
+  add_common(app, job.structure, job.width, job.plot, job.reference, job.resample, job.lowpass, job.contact_threshold,
              job.thresholds);
 
   ice::EnvelopeJob env;
@@ -57,7 +59,7 @@ int main(int argc, char** argv) {
                   "of each run's max and mean F (<stem>.runs.csv)");
   envelope->add_option("runs", env.runs, "icesim run files")->required();
   envelope->add_option("-o,--output", env.output, "Envelope CSV: L_m, F_min_N, F_max_N, F_mean_N, runs")->required();
-  add_common(*envelope, env.structure, env.plot, env.reference, env.resample, env.lowpass, env.contact_threshold,
+  add_common(*envelope, env.structure, env.width, env.plot, env.reference, env.resample, env.lowpass, env.contact_threshold,
              env.thresholds);
 
   try {

@@ -25,6 +25,9 @@ struct LoadRecord;
 // Proposed run-file dataset [S x ns] f64: weight of the ice resting on each
 // structure at each load sample [N]. read_fl_record reads it when present.
 inline constexpr const char* supported_weight_dataset = "/loads/supported_weight";
+// Run-file dataset [S x ns] f64: ride-up height of the ice on each structure
+// [m] (ride_up_height in ice/contact.hpp); read when present.
+inline constexpr const char* ride_up_dataset = "/loads/ride_up_height";
 
 struct FLRecord {
   std::string structure;                 // structure name
@@ -39,6 +42,9 @@ struct FLRecord {
   // in supported_weight_dataset (older runs do not: empty, and the
   // correlation is then not reported).
   std::vector<double> supported_weight;
+  // Ride-up height [m] of the ice touching the structure, when stored
+  // (ride_up_dataset); empty otherwise.
+  std::vector<double> ride_up_height;
   std::size_t size() const { return time.size(); }
 };
 
@@ -48,7 +54,10 @@ FLRecord fl_record(const LoadRecord& loads, int structure, const std::string& na
 // structure list, or "" for the first structure. Throws ice::Error (one line)
 // when the file is not a readable icesim run, has no structures or no load
 // samples, or the name is unknown.
-FLRecord read_fl_record(const std::string& run_path, const std::string& structure = "");
+// A CSV record written by icefl (columns time_s, L_m, F_N, V_N, Fy_N and,
+// when present, W_N and rideup_m; other columns ignored) is read as well:
+// it has no structure width, so `width` [m] must be given for it.
+FLRecord read_fl_record(const std::string& run_path, const std::string& structure = "", double width = 0.0);
 
 // Piecewise-linear interpolation of y(x) at xq; x non-decreasing; xq outside
 // [x.front(), x.back()] is clamped to the end values. Where x repeats (the
@@ -133,6 +142,8 @@ struct FLStatistics {
   double contact_fraction = 0.0;
   // Pearson correlation of F with the supported ice weight; NaN if not stored.
   double weight_correlation = 0.0;
+  // Largest ride-up height [m] and its L [m]; NaN if not stored.
+  double max_ride_up_height = 0.0, max_ride_up_length = 0.0;
 };
 
 // Statistics of a record whose samples are uniform in time (as icesim writes
@@ -198,6 +209,7 @@ struct FLJob {
   double resample = 0.0;          // dL [m]; 0 = keep the load samples
   double lowpass = 0.0;           // cutoff [Hz]; 0 = off
   double contact_threshold = 0.0; // [N]
+  double width = 0.0;             // structure width [m] of a CSV record (run files hold theirs)
   EventThresholds thresholds;
 };
 // Output names from the CSV path: fl.csv -> fl.stats.json, fl.events.csv,
@@ -215,6 +227,7 @@ struct EnvelopeJob {
   double resample = 0.0;  // dL [m]; 0 = the finest median spacing among the runs
   double lowpass = 0.0;   // [Hz], applied to every run before the envelope
   double contact_threshold = 0.0;
+  double width = 0.0;     // structure width [m] of CSV records
   EventThresholds thresholds;
 };
 std::string run_envelope_job(const EnvelopeJob& job);

@@ -20,4 +20,11 @@ ContactCoefficients contact_coefficients(const Model& m);
 // dynamic bodies touching a body of the structure at the last contact stage.
 std::vector<double> supported_weight(const Model& m, const State& s);
 
+// Ride-up height [m] on each structure: how far above the still water
+// surface (WaterParams::surface_z) the highest vertex of any dynamic ice body
+// touching the structure reaches at the last contact stage; 0 when no ice
+// touches it or all of it is below the surface. On an inclined plane the
+// ride-up length along the slope is this height / sin(angle).
+std::vector<double> ride_up_height(const Model& m, const State& s);
+
 }  // namespace ice

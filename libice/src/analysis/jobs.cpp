@@ -52,9 +52,9 @@ struct Processed {
   bool has_filtered = false;
 };
 
-Processed process(const std::string& run, const std::string& structure, double lowpass_cutoff, double dL) {
+Processed process(const std::string& run, const std::string& structure, double width, double lowpass_cutoff, double dL) {
   Processed p;
-  p.raw = read_fl_record(run, structure);
+  p.raw = read_fl_record(run, structure, width);
   if (lowpass_cutoff > 0.0) {
     p.filtered = lowpass(p.raw, lowpass_cutoff);
     p.has_filtered = true;
@@ -76,7 +76,7 @@ std::string run_fl_job(const FLJob& job) {
   check_outputs(job.output, job.plot);  // before the (possibly long) read
   const ReferenceCurve reference = job.reference.empty() ? ReferenceCurve{} : read_reference_csv(job.reference);
 
-  const Processed p = process(job.run, job.structure, job.lowpass, job.resample);
+  const Processed p = process(job.run, job.structure, job.width, job.lowpass, job.resample);
   const std::string stem = output_stem(job.output);
   std::vector<std::string> written;
 
@@ -138,6 +138,9 @@ std::string run_fl_job(const FLJob& job) {
     out << "; in contact " << fmt("%.1f", 100.0 * st.contact_fraction) << " % of the samples\n";
     if (std::isfinite(st.weight_correlation))
       out << "  correlation of F with the supported ice weight r = " << fmt("%.3f", st.weight_correlation) << "\n";
+    if (std::isfinite(st.max_ride_up_height))
+      out << "  ride-up up to " << fmt("%.3g", st.max_ride_up_height) << " m above the water (at L = "
+          << fmt("%.4g", st.max_ride_up_length) << " m)\n";
   } else if (job.events) {
     out << "  " << events.size() << " peak events\n";
   }
@@ -157,7 +160,7 @@ std::string run_envelope_job(const EnvelopeJob& job) {
   std::vector<FLRecord> records;
   std::vector<FLStatistics> stats;
   for (const std::string& run : job.runs) {
-    const Processed p = process(run, job.structure, job.lowpass, 0.0);
+    const Processed p = process(run, job.structure, job.width, job.lowpass, 0.0);
     stats.push_back(fl_statistics(p.analysed, find_peak_events(p.analysed, job.thresholds), job.contact_threshold));
     records.push_back(p.analysed);
   }

@@ -57,11 +57,16 @@ void write_fl_csv(const std::string& path, const FLRecord& r, const FLRecord* fi
   auto& o = file.stream();
   o << "time_s,L_m,F_N,V_N,Fy_N";
   if (filtered) o << ",F_lowpass_N,V_lowpass_N";
+  const bool weight = r.supported_weight.size() == r.size(), ride_up = r.ride_up_height.size() == r.size();
+  if (weight) o << ",W_N";
+  if (ride_up) o << ",rideup_m";
   o << '\n';
   for (std::size_t i = 0; i < r.size(); ++i) {
     o << num(r.time[i]) << ',' << num(r.pushed_length[i]) << ',' << num(r.horizontal[i]) << ','
       << num(r.vertical[i]) << ',' << num(r.lateral[i]);
     if (filtered) o << ',' << num(filtered->horizontal[i]) << ',' << num(filtered->vertical[i]);
+    if (weight) o << ',' << num(r.supported_weight[i]);
+    if (ride_up) o << ',' << num(r.ride_up_height[i]);
     o << '\n';
   }
   file.commit();
@@ -125,6 +130,8 @@ void write_stats_json(const std::string& path, const FLRecord& r, const FLStatis
   j["peak_trend_sign"] = s.peak_trend_sign;
   j["contact_fraction"] = s.contact_fraction;
   j["weight_correlation"] = finite_or_null(s.weight_correlation);
+  j["max_ride_up_height_m"] = finite_or_null(s.max_ride_up_height);
+  j["max_ride_up_L_m"] = finite_or_null(s.max_ride_up_length);
   AtomicText file(path);
   file.stream() << j.dump(2) << '\n';
   file.commit();

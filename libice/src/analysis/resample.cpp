@@ -51,6 +51,7 @@ FLRecord resample(const FLRecord& r, double dL) {
   out.vertical = interpolate(L, r.vertical, out.pushed_length);
   out.lateral = interpolate(L, r.lateral, out.pushed_length);
   if (!r.supported_weight.empty()) out.supported_weight = interpolate(L, r.supported_weight, out.pushed_length);
+  if (!r.ride_up_height.empty()) out.ride_up_height = interpolate(L, r.ride_up_height, out.pushed_length);
   return out;
 }
 

@@ -99,6 +99,12 @@ FLStatistics fl_statistics(const FLRecord& r, const std::vector<PeakEvent>& even
   s.peak_trend_sign = !trend.valid ? 0 : (trend.slope > 0.0 ? 1 : (trend.slope < 0.0 ? -1 : 0));
 
   s.weight_correlation = r.supported_weight.size() == n ? pearson_correlation(r.horizontal, r.supported_weight) : nan;
+  s.max_ride_up_height = s.max_ride_up_length = nan;
+  if (r.ride_up_height.size() == n && n > 0) {
+    const auto top = std::max_element(r.ride_up_height.begin(), r.ride_up_height.end());
+    s.max_ride_up_height = *top;
+    s.max_ride_up_length = r.pushed_length[static_cast<std::size_t>(top - r.ride_up_height.begin())];
+  }
   return s;
 }
 

@@ -11,13 +11,14 @@
 
 namespace ice {
 
-std::vector<double> supported_weight(const Model& m, const State& s) {
-  const std::size_t nstruct = m.structures.size();
-  std::vector<double> weight(nstruct, 0.0);
+namespace {
+
+// (structure, dynamic ice body) pairs touching at the last contact stage,
+// each once, in a fixed order.
+std::vector<std::pair<int, int>> ice_on_structures(const Model& m, const State& s) {
   const int n = m.body_count();
-  if (nstruct == 0 || m.structure_of.size() != static_cast<std::size_t>(n)) return weight;
-  // (structure, ice body) pairs in contact, each counted once, in a fixed order.
   std::vector<std::pair<int, int>> resting;
+  if (m.structures.empty() || m.structure_of.size() != static_cast<std::size_t>(n)) return resting;
   for (const ContactPair& p : s.contacts) {
     if (!p.touching || p.a < 0 || p.b < 0 || p.a >= n || p.b >= n) continue;
     const int sa = m.structure_of[p.a], sb = m.structure_of[p.b];
@@ -26,6 +27,16 @@ std::vector<double> supported_weight(const Model& m, const State& s) {
   }
   std::sort(resting.begin(), resting.end());
   resting.erase(std::unique(resting.begin(), resting.end()), resting.end());
+  return resting;
+}
+
+}  // namespace
+
+std::vector<double> supported_weight(const Model& m, const State& s) {
+  const std::size_t nstruct = m.structures.size();
+  std::vector<double> weight(nstruct, 0.0);
+  const std::vector<std::pair<int, int>> resting = ice_on_structures(m, s);
+  const int n = m.body_count();
   const bool water = m.switches.water && m.water.enabled;
   if (water && !resting.empty() && m.vertex_start.size() != static_cast<std::size_t>(n) + 1)
     throw Error("supported_weight: the model has no flat shapes; call finalize() first");
@@ -39,6 +50,17 @@ std::vector<double> supported_weight(const Model& m, const State& s) {
     if (k < static_cast<int>(nstruct)) weight[k] += std::max(0.0, net);
   }
   return weight;
+}
+
+std::vector<double> ride_up_height(const Model& m, const State& s) {
+  std::vector<double> height(m.structures.size(), 0.0);
+  for (const auto& [k, i] : ice_on_structures(m, s)) {
+    if (k >= static_cast<int>(height.size())) continue;
+    const Mat3 R = s.orientation[i].toRotationMatrix();
+    for (const Vec3& v : m.shape[i].vertices)
+      height[k] = std::max(height[k], (R * v + s.position[i]).z() - m.water.surface_z);
+  }
+  return height;
 }
 
 }  // namespace ice

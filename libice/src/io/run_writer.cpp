@@ -55,7 +55,7 @@ struct RunWriter::Appenders {
   h5::Appender<double> f_time, f_pushed;
   h5::Appender<std::int64_t> f_step;
   h5::Appender<float> f_position, f_orientation, f_velocity, f_angular, f_damage, f_vertices, f_speed, f_tdamage;
-  h5::Appender<double> l_time, l_pushed, l_force, l_moment, l_weight;
+  h5::Appender<double> l_time, l_pushed, l_force, l_moment, l_weight, l_ride_up;
   h5::Appender<std::int64_t> l_step, l_broken, l_escaped;
   std::vector<h5::Appender<double>> energy;
   // Vertex positions need the shapes and the per-triangle body.
@@ -194,6 +194,10 @@ void RunWriter::open_appenders(bool create) {
   make(a.l_force, "/loads/force", {ns, 3}, 1024);
   make(a.l_moment, "/loads/moment", {ns, 3}, 1024);
   make(a.l_weight, "/loads/supported_weight", {ns}, 1024);
+  if (!create && !f.exists("/loads/ride_up_height"))
+    throw Error("'" + path_ + "' was written by an older icesim (no /loads/ride_up_height): start the run again, or resume "
+                "its checkpoint alone in another folder (a new run file from the checkpoint on)");
+  make(a.l_ride_up, "/loads/ride_up_height", {ns}, 1024);
   make(a.l_broken, "/loads/broken_beams", {}, 1024);
   if (!create && !f.exists("/loads/escaped_bodies"))
     throw Error("'" + path_ + "' was written by an older icesim (no /loads/escaped_bodies): start the run again");
@@ -210,6 +214,7 @@ void RunWriter::open_appenders(bool create) {
       f.write<double>("/loads/force", {}, {0, 0, 3});
       f.write<double>("/loads/moment", {}, {0, 0, 3});
       f.write<double>("/loads/supported_weight", {}, {0, 0});
+      f.write<double>("/loads/ride_up_height", {}, {0, 0});
     }
     if (nb == 0) f.write<float>("/frames/beam_damage", {}, {0, 0});
   }
@@ -272,6 +277,7 @@ std::unique_ptr<RunWriter> RunWriter::reopen(const std::string& path, const Mode
   cut_if(a.l_force, samples, structures);
   cut_if(a.l_moment, samples, structures);
   cut_if(a.l_weight, samples, structures);
+  cut_if(a.l_ride_up, samples, structures);
   cut(a.l_broken, samples);
   cut(a.l_escaped, samples);
   for (auto& e : a.energy) cut(e, samples);
@@ -366,6 +372,9 @@ void RunWriter::write_sample(const Model& m, const State& s) {
     std::vector<double> weight = supported_weight(m, s);
     weight.resize(static_cast<size_t>(structures_), 0.0);
     a.l_weight.append(weight.data());
+    std::vector<double> ride_up = ride_up_height(m, s);
+    ride_up.resize(static_cast<size_t>(structures_), 0.0);
+    a.l_ride_up.append(ride_up.data());
   }
   a.l_broken.append(&s.broken_beams);
   const std::int64_t escaped = escaped_bodies(m, s);

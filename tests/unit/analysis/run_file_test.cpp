@@ -103,7 +103,8 @@ TEST_CASE("icefl job: CSV, statistics, events and plots", "[analysis][run]") {
   const std::string summary = run_fl_job(job);
   CHECK(summary.find("3 peak events") != std::string::npos);
   CHECK(lines(dir / "fl.csv") == 165);
-  CHECK(slurp(dir / "fl.csv").rfind("time_s,L_m,F_N,V_N,Fy_N\n0,0,10,5,3\n", 0) == 0);
+  // The run stores the supported weight and the ride-up as well.
+  CHECK(slurp(dir / "fl.csv").rfind("time_s,L_m,F_N,V_N,Fy_N,W_N,rideup_m\n0,0,10,5,3,", 0) == 0);
   CHECK(lines(dir / "fl.events.csv") == 4);
   const auto stats = nlohmann::json::parse(slurp(dir / "fl.stats.json"));
   CHECK(stats["max_F_N"].get<double>() == 250.0);
@@ -141,10 +142,40 @@ TEST_CASE("icefl job: CSV, statistics, events and plots", "[analysis][run]") {
   run_fl_job(job);
   CHECK(slurp(dir / "fl.svg").find("<svg") != std::string::npos);
   CHECK(lines(dir / "fl.csv") == 1 + 82);  // L = 0 .. 0.815 m every 0.01 m
-  CHECK(slurp(dir / "fl.csv").rfind("time_s,L_m,F_N,V_N,Fy_N,F_lowpass_N,V_lowpass_N\n", 0) == 0);
+  CHECK(slurp(dir / "fl.csv").rfind("time_s,L_m,F_N,V_N,Fy_N,F_lowpass_N,V_lowpass_N,W_N,rideup_m\n", 0) == 0);
   CHECK(lines(dir / "fl.raw.csv") == 165);
   for (const auto& e : fs::directory_iterator(dir.path))
     CHECK(e.path().string().find(".partial") == std::string::npos);
+}
+
+TEST_CASE("icefl reads its own CSV record back: the same statistics and events as from the run file", "[analysis][run]") {
+  TempDir dir("csv_record");
+  write_run(dir / "run.h5", 164);
+  FLJob job;
+  job.run = dir / "run.h5";
+  job.output = dir / "fl.csv";
+  job.stats = job.events = true;
+  job.lowpass = 1.0;
+  run_fl_job(job);
+  FLJob again = job;
+  again.run = dir / "fl.csv";
+  again.output = dir / "again.csv";
+  // A CSV record has no structure width.
+  CHECK_THROWS_WITH(run_fl_job(again), Catch::Contains("give --width"));
+  again.width = 4.6;
+  run_fl_job(again);
+  const auto a = nlohmann::json::parse(slurp(dir / "fl.stats.json")), b = nlohmann::json::parse(slurp(dir / "again.stats.json"));
+  for (const char* key : {"max_F_N", "mean_F_N", "max_line_load_kN_per_m", "events", "max_ride_up_height_m"}) {
+    CAPTURE(key);
+    CHECK(a[key].get<double>() == Approx(b[key].get<double>()).epsilon(1e-9));  // the CSV keeps 10 digits
+  }
+  CHECK(slurp(dir / "fl.events.csv") == slurp(dir / "again.events.csv"));
+  // The columns it needs, and numbers in them.
+  std::ofstream(dir / "bad.csv") << "time_s,L_m,F_N\n0,0,1\n";
+  again.run = dir / "bad.csv";
+  CHECK_THROWS_WITH(run_fl_job(again), Catch::Contains("has no column 'V_N'"));
+  std::ofstream(dir / "bad.csv") << "time_s,L_m,F_N,V_N,Fy_N\n0,0,1,2,3\n0.1,0.005,x,2,3\n";
+  CHECK_THROWS_WITH(run_fl_job(again), Catch::Contains("line 3: 'x' is not a number"));
 }
 
 TEST_CASE("icefl envelope job over shifted runs", "[analysis][run]") {

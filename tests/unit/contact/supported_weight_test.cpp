@@ -1,6 +1,7 @@
 // supported_weight: the net weight of the ice bodies touching each structure,
 // each body counted once however many of the structure's bodies it touches,
-// with the buoyancy of its submerged part taken off (closed-form box volumes).
+// with the buoyancy of its submerged part taken off (closed-form box volumes);
+// ride_up_height: the highest vertex above the water of the ice touching it.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -78,4 +79,38 @@ TEST_CASE("supported_weight takes off the buoyancy of the submerged part", "[phy
   // Lifted clear of the wall, it supports nothing.
   s.contacts.clear();
   CHECK(supported_weight(m, s)[0] == 0.0);
+}
+
+TEST_CASE("ride_up_height is the highest vertex above the water of the ice touching the structure", "[physics][contact]") {
+  Model m = dry_model();
+  // A block resting on a plate whose top is 0.3 m above the water surface,
+  // tilted about y so that its highest vertex is at a closed-form height.
+  m.water.surface_z = -0.05;
+  const int plate = add_fixed(m, Vec3(-0.5, -0.5, 0.2), Vec3(0.5, 0.5, 0.3));
+  const int far = add_fixed(m, Vec3(5.0, 5.0, -0.1), Vec3(6.0, 6.0, 0.0));
+  const double sink = 2e-6;
+  const int block = add_body(m, ConvexPolyhedron::box(Vec3(-L / 2, -L / 2, 0.3 - sink), Vec3(L / 2, L / 2, 0.3 + h - sink)),
+                             930.0, BodyKind::dynamic, BodyRole::ice);
+  add_structure(m, "plate", {plate});
+  add_structure(m, "far", {far});
+  finalize(m);
+  m.dt = 0.5 * stable_time_step(m);
+  State s = initial_state(m);
+  Workspace w;
+  step(m, s, w);
+  std::vector<double> H = ride_up_height(m, s);
+  REQUIRE(H.size() == 2);
+  // The block's top face, after one step's fall of g dt^2 at most.
+  const double top = 0.3 + h - sink - m.water.surface_z;
+  CHECK(H[0] == Approx(top).margin(m.gravity * m.dt * m.dt));
+  CHECK(H[1] == 0.0);
+  // Tilted by a about its centroid: the top corner rises by (L/2) sin a + (h/2) (cos a - 1).
+  const double a = 0.1;
+  s.orientation[block] = Quat(Eigen::AngleAxisd(a, Vec3::UnitY()));
+  const Vec3 c = s.position[block];
+  const double expected = c.z() + 0.5 * L * std::sin(a) + 0.5 * h * std::cos(a) - m.water.surface_z;
+  H = ride_up_height(m, s);  // the touching pairs of the last contact stage
+  CHECK(H[0] == Approx(expected).epsilon(1e-12));
+  s.contacts.clear();
+  CHECK(ride_up_height(m, s)[0] == 0.0);
 }
