@@ -1,7 +1,7 @@
 # Thin wrapper around CMake: the README's two commands.
 #   make demo   install what is missing, build, run the demo case into out/demo/
 #   make test   install what is missing, build, run every test through ctest
-# Other targets: deps, build, bench, asan-test, validation, layers, clean.
+# Other targets: deps, build, bench, asan-test, validation, validation-report, layers, clean.
 
 MAKEFLAGS += --no-print-directory
 
@@ -13,9 +13,9 @@ BIN      = $(BUILD)/bin
 # Debian packages the build and the tools need (CMake find modules/configs).
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
-  libbenchmark-dev gnuplot-nox ffmpeg
+  libbenchmark-dev gnuplot-nox ffmpeg python3
 
-.PHONY: all deps configure build demo test bench asan-test validation layers clean
+.PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
 
 all: build
 
@@ -47,11 +47,17 @@ test: build
 bench: build
 	@bash tests/bench/run.sh $(BUILD)/bench
 
-# The Saarinen validation report into out/validation/report.md (nine full
-# runs: days on 2 cores); cases/saarinen2000/Makefile lists the variables,
-# e.g. make validation SIZES=1422 SEEDS=1 UNTIL=60 OUT=out/quick
+# The Saarinen validation ensemble: run what is unfinished (hours per run,
+# resumable, results in cases/saarinen2000/results/), then the report into
+# out/validation/validation.md. validation-report: the report alone from the
+# committed runs, in seconds (DOCS=1 also copies it to docs/validation.md).
+# cases/saarinen2000/Makefile lists the variables, e.g.
+#   make validation RUNS=e1422-s1 MINUTES=150 THREADS=1
 validation: build
 	@$(MAKE) -f cases/saarinen2000/Makefile BIN=$(BIN)
+
+validation-report: build
+	@$(MAKE) -f cases/saarinen2000/Makefile report BIN=$(BIN)
 
 # The include graph runs one way (docs/architecture.md).
 layers:

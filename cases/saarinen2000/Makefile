@@ -1,75 +1,59 @@
-# The validation report of the Saarinen (2000) case (docs/validation.md):
-# the paper's nine runs (three element sizes x three tessellation seeds),
-# each run's F-L record and a side view at its largest load, the ensemble
-# envelope, and report.md comparing them with the paper.
+# The Saarinen (2000) validation ensemble and its report (docs/validation.md):
+# the paper's nine runs (three element sizes x three tessellation seeds).
 #
-#   make validation                          from the top folder: everything (days on 2 cores)
-#   make validation SIZES=1422 SEEDS=1       one run
-#   make validation OUT=out/quick UNTIL=20   the first 20 s of each run (keep quick looks apart: a
-#                                            finished run is not run again)
+#   make validation                         from the top folder: run what is unfinished, then the report
+#   make validation-report                  the report alone, from the committed runs (seconds)
+#   make validation-report DOCS=1           ... and copy it into docs/ (docs/validation.md is this report)
+#   make validation RUNS=e1422-s1 MINUTES=150 THREADS=1
+#                                           one stretch of one run: 150 minutes, then its state is saved
+#   make validation RESULTS=out/quick UNTIL=20
+#                                           the first 20 s of each run, apart from the committed ones
 #
-# Variables: OUT (out/validation), BIN (build/release/bin), SIZES (element
-# counts; 1422 36709 are the paper's coarsest and finest sheets, l = 5.3 h
-# and 1.04 h; 4400 is l = 3 h, this toolkit's choice), SEEDS (1 2 3), UNTIL
-# (simulated time [s]; empty: the case's 330 s), THREADS (0: all cores),
-# LOWPASS (cutoff [Hz] of the F-L statistics; 1), CASE.
+# Each run is RESULTS/e<elements>-s<seed>/: record.csv (the F-L record so far),
+# run.ckpt.h5 (its checkpoint while unfinished) and provenance.json. A run is
+# continued from its checkpoint by the next make (on any machine, from a
+# clone); commit RESULTS after each stretch. ensemble.sh does one stretch.
+# Runs are independent targets: make -j2 runs two at once.
 #
-# Each run lives in $(OUT)/e<elements>_s<seed>/. A run that was stopped
-# (Ctrl-C, or the machine) is continued from its checkpoint by the next
-# make; only a finished run.h5 counts as done, so partial results never
-# stand in for finished ones. A finished run is not redone when the case
-# file changes (a run costs hours): use a new OUT, or delete the run's folder.
+# Variables: RESULTS (this folder's results/), OUT (out/validation: the
+# report, laid out as docs/), WORK (out/ensemble: the stretches' run files,
+# with frames, on this machine only), BIN (build/release/bin), SIZES (element
+# counts; 1422 2500 4400 are l = 5.3 h, 4.0 h and 3.0 h: docs/validation.md
+# says why), SEEDS (1 2 3), RUNS (default: every size and seed), UNTIL
+# (simulated end [s]; empty: the case's 330 s), MINUTES (wall-time limit of
+# a stretch; 0: none), THREADS (0: all cores), CASE.
 
 HERE    := $(dir $(lastword $(MAKEFILE_LIST)))
+RESULTS ?= $(HERE)results
 OUT     ?= out/validation
+WORK    ?= out/ensemble
 BIN     ?= build/release/bin
 CASE    ?= $(HERE)case.json
-SIZES   ?= 1422 4400 36709
+SIZES   ?= 1422 2500 4400
 SEEDS   ?= 1 2 3
+RUNS    ?= $(foreach n,$(SIZES),$(foreach s,$(SEEDS),e$(n)-s$(s)))
 UNTIL   ?=
+MINUTES ?= 0
 THREADS ?= 0
-LOWPASS ?= 1
+DOCS    ?=
 
-ABS_BIN  := $(abspath $(BIN))
-ABS_CASE := $(abspath $(CASE))
-RUNS     := $(foreach n,$(SIZES),$(foreach s,$(SEEDS),$(OUT)/e$(n)_s$(s)))
-UNTIL_OPT = $(if $(UNTIL),--until $(UNTIL))
+.PHONY: all runs report $(RUNS)
 
-.PHONY: report runs
-.DELETE_ON_ERROR:
+# The runs, then the report from what they left (also when some are unfinished).
+all:
+	@$(MAKE) -f $(HERE)Makefile runs
+	@$(MAKE) -f $(HERE)Makefile report
 
-report: $(OUT)/report.md
+runs: $(RUNS)
 
-runs: $(RUNS:%=%/run.h5)
+$(RUNS):
+	@BIN=$(BIN) RESULTS=$(RESULTS) WORK=$(WORK) CASE=$(CASE) UNTIL=$(UNTIL) \
+	  bash $(HERE)ensemble.sh $@ $(MINUTES) $(THREADS)
 
-# A run: continued from its checkpoint when one is there, else started.
-# icesim writes run.h5.partial and renames it only when the run completes.
-$(OUT)/%/run.h5:
-	@mkdir -p $(@D)
-	@stem=$*; n=$${stem%_s*}; n=$${n#e}; s=$${stem##*_s}; \
-	cd $(@D) && if [ -f run.ckpt.h5 ] && [ -f run.h5.partial ]; then \
-	  echo "validation: continuing $* from its checkpoint"; \
-	  $(ABS_BIN)/icesim --resume run.ckpt.h5 --threads $(THREADS) $(UNTIL_OPT) -q; \
-	else \
-	  echo "validation: running $* ($$n elements, seed $$s)"; \
-	  $(ABS_BIN)/icesim $(ABS_CASE) -o run.h5 --set mesh.elements=$$n --set mesh.seed=$$s \
-	    --threads $(THREADS) $(UNTIL_OPT) -q; \
-	fi
-
-# The F-L record (low-pass, with its statistics, events and plot) and the
-# unfiltered statistics.
-$(OUT)/%/fl.stats.json: $(OUT)/%/run.h5
-	@$(ABS_BIN)/icefl $< -o $(@D)/fl_raw.csv --stats >/dev/null
-	@$(ABS_BIN)/icefl $< -o $(@D)/fl.csv --stats --events --lowpass $(LOWPASS) --plot $(@D)/fl.png >/dev/null
-
-# A side view at the largest (filtered) load.
-$(OUT)/%/max_load.png: $(OUT)/%/fl.stats.json
-	@t=$$(sed -n 's/.*"max_F_time_s": *\([^,]*\),*/\1/p' $<); \
-	$(ABS_BIN)/icerender $(@D)/run.h5 -o $@ --camera side --color fragment --time $$t --force -q
-
-$(OUT)/envelope.csv: $(RUNS:%=%/run.h5)
-	@$(ABS_BIN)/icefl envelope $^ -o $@ --lowpass $(LOWPASS) --plot $(OUT)/envelope.png >/dev/null
-
-$(OUT)/report.md: $(OUT)/envelope.csv $(RUNS:%=%/fl.stats.json) $(RUNS:%=%/max_load.png) $(HERE)report.sh
-	@bash $(HERE)report.sh $(OUT) $(LOWPASS) $(RUNS) > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
-	@echo "validation: wrote $@"
+# The figures are copied into docs/ without icefl's CSV and JSON outputs.
+report:
+	@python3 $(HERE)report.py $(RESULTS) $(OUT) $(BIN) $(HERE)discussion.md
+	@if [ -n "$(DOCS)" ]; then \
+	  rm -rf docs/validation && cp -r $(OUT)/validation docs/validation && \
+	  find docs/validation -type f ! -name '*.png' -delete && \
+	  cp $(OUT)/validation.md docs/validation.md && echo "validation-report: copied into docs/"; fi

@@ -12,7 +12,8 @@
 # the run), runs for at most MINUTES of wall time (default: to the end), and
 # then appends its samples to record.csv, replaces the checkpoint and adds
 # itself to provenance.json. Its run file, with the frames for icerender,
-# stays in $WORK/RUN/stretch-K/ on this machine only. Commit $RESULTS/RUN
+# stays in $WORK/RUN/stretch-K/ on this machine only, with its log (progress
+# every 10 s). Commit $RESULTS/RUN
 # after each stretch. A stretch that fails changes nothing in $RESULTS.
 #
 # Environment: BIN (build/release/bin), RESULTS (this folder's results/),
@@ -24,7 +25,7 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 RUN=${1:?usage: ensemble.sh RUN [MINUTES] [THREADS]   (RUN: e<elements>-s<seed>, e.g. e1422-s1)}
 MINUTES=${2:-0}
 THREADS=${3:-0}
-BIN=$(cd "${BIN:-build/release/bin}" && pwd)
+BIN=${BIN:-build/release/bin}
 RESULTS=${RESULTS:-$HERE/results}
 WORK=${WORK:-out/ensemble}
 CASE=${CASE:-$HERE/case.json}
@@ -37,12 +38,13 @@ SEED=${BASH_REMATCH[2]}
 [[ $MINUTES =~ ^[0-9]+$ ]] || fail "MINUTES must be a whole number of minutes (0: to the end), not '$MINUTES'"
 [[ $THREADS =~ ^[0-9]+$ ]] || fail "THREADS must be a whole number (0: all cores), not '$THREADS'"
 [ -x "$BIN/icesim" ] && [ -x "$BIN/icefl" ] || fail "no icesim/icefl in '$BIN' (make build)"
+BIN=$(cd "$BIN" && pwd)
 
 R=$RESULTS/$RUN
 mkdir -p "$R" "$WORK/$RUN"
 W=$(cd "$WORK/$RUN" && pwd)
-if [ -f "$R/provenance.json" ] && grep -q '"status": "complete"' "$R/provenance.json"; then
-  echo "ensemble: $RUN is complete"
+if [ "$(python3 "$HERE/provenance.py" reached "$R/provenance.json" "$UNTIL")" = yes ]; then
+  echo "ensemble: $RUN is up to date (t = $(tail -n 1 "$R/record.csv" | cut -d, -f1) s)"
   exit 0
 fi
 K=$(python3 "$HERE/provenance.py" count "$R/provenance.json")
@@ -56,11 +58,11 @@ if [ -f "$R/run.ckpt.h5" ]; then
   # The checkpoint alone in a fresh folder: icesim starts a new run file at
   # its time, whose samples continue record.csv.
   cp "$R/run.ckpt.h5" "$S/run.ckpt.h5"
-  CMD=("$BIN/icesim" --resume "$S/run.ckpt.h5" --threads "$THREADS" "${UNTIL_OPT[@]}" -q)
+  CMD=("$BIN/icesim" --resume "$S/run.ckpt.h5" --threads "$THREADS" "${UNTIL_OPT[@]}")
 else
   [ "$K" = 0 ] || fail "provenance.json lists $K stretches but there is no run.ckpt.h5 to continue from"
   CMD=("$BIN/icesim" "$CASE" -o "$S/run.h5" --set mesh.elements="$ELEMENTS" --set mesh.seed="$SEED"
-       --threads "$THREADS" "${UNTIL_OPT[@]}" -q)
+       --threads "$THREADS" "${UNTIL_OPT[@]}")
 fi
 # The resolved case and time step, for provenance.json.
 "${CMD[@]}" --check > "$S/check.txt" || fail "icesim --check failed"
@@ -90,4 +92,4 @@ esac
 # beside its final name and renamed, so $R never holds half of a stretch.
 "$BIN/icefl" "$RUNFILE" -o "$S/fl.csv" > /dev/null
 python3 "$HERE/provenance.py" append "$R" "$S" "$RUN" "$ELEMENTS" "$SEED" "$STATUS" "$START" "$END" "$WALL" "$THREADS"
-echo "ensemble: $RUN stretch $K $STATUS after ${WALL} s: $(tail -n 1 "$R/record.csv" | cut -d, -f1) s simulated"
+echo "ensemble: $RUN stretch $K ended ($STATUS) after ${WALL} s wall time, at t = $(tail -n 1 "$R/record.csv" | cut -d, -f1) s"

@@ -2,6 +2,8 @@
 """The committed state of a validation-ensemble run (ensemble.sh):
 
   provenance.py count PROVENANCE.json      stretches recorded so far (0 if none)
+  provenance.py reached PROVENANCE.json [UNTIL]
+                                           "yes" if the run has reached UNTIL [s] (default: the case's end)
   provenance.py append R S RUN ELEMENTS SEED STATUS START END WALL THREADS
 
 append adds stretch folder S to run folder R: S/fl.csv (icefl's record of the
@@ -39,6 +41,15 @@ def read_provenance(path):
 def count(path):
     p = read_provenance(path)
     print(0 if p is None else len(p["stretches"]))
+
+
+def reached(path, until):
+    p = read_provenance(path)
+    if p is None or not p["stretches"]:
+        print("no")
+        return
+    end = float(until) if until else p["resolved_case"]["time"]["duration"]
+    print("yes" if p["t_end_s"] >= end * (1 - 1e-12) else "no")
 
 
 def git(*args):
@@ -148,7 +159,9 @@ def append(R, S, run, elements, seed, status, start, end, wall, threads):
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "count":
         count(sys.argv[2])
+    elif len(sys.argv) in (3, 4) and sys.argv[1] == "reached":
+        reached(sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "")
     elif len(sys.argv) == 12 and sys.argv[1] == "append":
         append(*sys.argv[2:])
     else:
-        fail("usage: provenance.py count PROVENANCE.json | append R S RUN ELEMENTS SEED STATUS START END WALL THREADS")
+        fail("usage: provenance.py count PROVENANCE.json | reached PROVENANCE.json [UNTIL] | append R S RUN ELEMENTS SEED STATUS START END WALL THREADS")

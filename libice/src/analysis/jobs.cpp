@@ -118,7 +118,7 @@ std::string run_fl_job(const FLJob& job) {
       << p.raw.size() << " load samples, t = " << fmt("%.4g", p.raw.time.front()) << " .. "
       << fmt("%.4g", p.raw.time.back()) << " s, L = " << fmt("%.4g", p.raw.pushed_length.front()) << " .. "
       << fmt("%.4g", p.raw.pushed_length.back()) << " m\n";
-  if (p.raw.run_status != "complete")
+  if (!p.raw.run_status.empty() && p.raw.run_status != "complete")  // "" for a CSV record
     out << "  note: the run's status is '" << p.raw.run_status
         << "' (still running, interrupted or failed): the record ends at its last flush\n";
   if (p.has_filtered || job.resample > 0.0) {

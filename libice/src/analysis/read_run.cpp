@@ -73,7 +73,7 @@ FLRecord read_fl_csv(const std::string& path, const std::string& structure, doub
   for (std::size_t i = 1; i < r.size(); ++i)
     if (!(r.time[i] > r.time[i - 1]))
       throw Error("'" + path + "' line " + std::to_string(i + 2) + ": time does not increase");
-  r.run_status = "record";
+  r.run_status = "";  // a record, not a run: no status
   return r;
 }
 
