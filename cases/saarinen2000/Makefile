@@ -18,7 +18,8 @@
 # Variables: RESULTS (this folder's results/), OUT (out/validation: the
 # report, laid out as docs/), WORK (out/ensemble: the stretches' run files,
 # with frames, on this machine only), BIN (build/release/bin), SIZES (element
-# counts; 1422 2500 4400 are l = 5.3 h, 4.0 h and 3.0 h: docs/validation.md
+# counts; 1422 2500 4400 are l = 5.3 h, 4.0 h and 3.0 h: docs/validation.md,
+# "Discussion",
 # says why), SEEDS (1 2 3), RUNS (default: every size and seed), UNTIL
 # (simulated end [s]; empty: the case's 330 s), MINUTES (wall-time limit of
 # a stretch; 0: none), THREADS (0: all cores), CASE.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One stretch of one validation-ensemble run, kept in the repository so that
-# the run outlives the machine (docs/validation.md, "The ensemble"):
+# the run outlives the machine (docs/validation.md; docs/user-guide.md, "Validation"):
 #
 #   ensemble.sh RUN [MINUTES] [THREADS]      e.g. ensemble.sh e1422-s1 150 1
 #

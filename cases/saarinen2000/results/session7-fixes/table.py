@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-# The table of docs/validation.md ("Status (2026-12-17, session 7)") from the
+# The table of docs/validation-history.md ("Status (2026-12-17, session 7)") from the
 # committed records:  python3 table.py [L_cut, default 3]
 # Needs numpy. Max and mean of the 1 Hz low-passed F for L <= L_cut (line load
 # = F / 4.6 m), peak events of icefl --events peaking at L <= L_cut, Pearson r
