@@ -36,12 +36,23 @@ target_include_directories(ice_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ice_step PUBLIC ice_physics ice_contact)
 
-ice_module(io       DEPS ice_contact nlohmann_json::nlohmann_json hdf5::hdf5)
+# The commit the binaries are built from (ice::code_commit, ice/version.hpp),
+# stamped at every build (commit.cmake).
+add_custom_target(ice_commit_stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/commit.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/commit.cpp
+  COMMENT "" VERBATIM)
+add_library(ice_commit STATIC ${CMAKE_CURRENT_BINARY_DIR}/commit.cpp)
+add_dependencies(ice_commit ice_commit_stamp)
+target_include_directories(ice_commit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+ice_module(io       DEPS ice_contact ice_commit nlohmann_json::nlohmann_json hdf5::hdf5)
 ice_module(scene    DEPS ice_io ice_physics)
 ice_module(analysis DEPS ice_io)
 ice_module(run      DEPS ice_scene ice_step ice_io PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_library(ice INTERFACE)
-target_link_libraries(ice INTERFACE ice_util ice_geometry ice_mesh ice_model ice_contact ice_physics ice_step ice_io
+target_link_libraries(ice INTERFACE ice_commit ice_util ice_geometry ice_mesh ice_model ice_contact ice_physics ice_step ice_io
                                     ice_scene ice_analysis ice_run)
 add_library(ice::ice ALIAS ice)

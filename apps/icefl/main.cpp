@@ -4,8 +4,10 @@
 // libice/src/analysis.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "ice/analysis.hpp"
+#include "ice/version.hpp"
 
 namespace {
 
@@ -62,8 +64,11 @@ int main(int argc, char** argv) {
   add_common(*envelope, env.structure, env.width, env.plot, env.reference, env.resample, env.lowpass, env.contact_threshold,
              env.thresholds);
 
+  app.set_version_flag("--version", std::string("icefl ") + ice::code_version() + ", commit " + ice::code_commit());
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,7 @@
 
 #include "ice/mesh.hpp"
 #include "ice/util/atomic_file.hpp"
+#include "ice/version.hpp"
 
 namespace {
 
@@ -155,8 +156,11 @@ int main(int argc, char** argv) {
   auto* inf = app.add_subcommand("info", "Print counts and quality of a mesh file");
   inf->add_option("file", info_file, "Mesh file (HDF5) written by icemesh")->required();
 
+  app.set_version_flag("--version", std::string("icemesh ") + ice::code_version() + ", commit " + ice::code_commit());
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

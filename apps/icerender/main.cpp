@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <optional>
 #include <unistd.h>
 
 #include "icerender/sequence.hpp"
 #include "ice/run_file.hpp"
+#include "ice/version.hpp"
 
 using namespace ice;
 using namespace ice::render;
@@ -76,6 +78,7 @@ int run(int argc, char** argv) {
   app.add_option("--video", video, "also assemble the frames into an H.264 MP4 (needs ffmpeg)");
   app.add_option("--fps", fps, "video frame rate [1/s] (default 10)");
   app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.set_version_flag("--version", std::string("icerender ") + ice::code_version() + ", commit " + ice::code_commit());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

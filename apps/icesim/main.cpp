@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "ice/run_case.hpp"
 #include "ice/step.hpp"
+#include "ice/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -38,10 +40,13 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "no progress output");
   bool output_given = false;
+  app.set_version_flag("--version", std::string("icesim ") + ice::code_version() + ", commit " + ice::code_commit());
   try {
     app.parse(argc, argv);
     output_given = app.count("--output") > 0;
     if (o.case_path.empty() && o.resume.empty()) throw CLI::RequiredError("case (or --resume)");
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

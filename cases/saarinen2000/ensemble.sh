@@ -39,6 +39,9 @@ SEED=${BASH_REMATCH[2]}
 [[ $THREADS =~ ^[0-9]+$ ]] || fail "THREADS must be a whole number (0: all cores), not '$THREADS'"
 [ -x "$BIN/icesim" ] && [ -x "$BIN/icefl" ] || fail "no icesim/icefl in '$BIN' (make build)"
 BIN=$(cd "$BIN" && pwd)
+# The commit the binary was built from ("+changes": from a modified tree).
+COMMIT=$("$BIN/icesim" --version | sed -n 's/.*commit \([^ ]*\).*/\1/p')
+[ -n "$COMMIT" ] || fail "'$BIN/icesim --version' names no commit"
 
 R=$RESULTS/$RUN
 mkdir -p "$R" "$WORK/$RUN"
@@ -91,5 +94,5 @@ esac
 # This stretch's samples, then the whole record and the state, each written
 # beside its final name and renamed, so $R never holds half of a stretch.
 "$BIN/icefl" "$RUNFILE" -o "$S/fl.csv" > /dev/null
-python3 "$HERE/provenance.py" append "$R" "$S" "$RUN" "$ELEMENTS" "$SEED" "$STATUS" "$START" "$END" "$WALL" "$THREADS"
+python3 "$HERE/provenance.py" append "$R" "$S" "$RUN" "$ELEMENTS" "$SEED" "$STATUS" "$START" "$END" "$WALL" "$THREADS" "$COMMIT"
 echo "ensemble: $RUN stretch $K ended ($STATUS) after ${WALL} s wall time, at t = $(tail -n 1 "$R/record.csv" | cut -d, -f1) s"

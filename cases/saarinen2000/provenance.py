@@ -4,7 +4,7 @@
   provenance.py count PROVENANCE.json      stretches recorded so far (0 if none)
   provenance.py reached PROVENANCE.json [UNTIL]
                                            "yes" if the run has reached UNTIL [s] (default: the case's end)
-  provenance.py append R S RUN ELEMENTS SEED STATUS START END WALL THREADS
+  provenance.py append R S RUN ELEMENTS SEED STATUS START END WALL THREADS COMMIT
 
 append adds stretch folder S to run folder R: S/fl.csv (icefl's record of the
 stretch's run file) is appended to R/record.csv, S/run.ckpt.h5 replaces
@@ -16,7 +16,6 @@ import json
 import os
 import platform
 import shutil
-import subprocess
 import sys
 
 
@@ -50,14 +49,6 @@ def reached(path, until):
         return
     end = float(until) if until else p["resolved_case"]["time"]["duration"]
     print("yes" if p["t_end_s"] >= end * (1 - 1e-12) else "no")
-
-
-def git(*args):
-    here = os.path.dirname(os.path.abspath(__file__))
-    try:
-        return subprocess.run(["git", "-C", here, *args], capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return ""
 
 
 def machine():
@@ -99,7 +90,7 @@ def read_record(path):
     return lines[0], lines[1:]
 
 
-def append(R, S, run, elements, seed, status, start, end, wall, threads):
+def append(R, S, run, elements, seed, status, start, end, wall, threads, commit):
     prov_path = os.path.join(R, "provenance.json")
     prov = read_provenance(prov_path)
     case = resolved_case(os.path.join(S, "check.txt"))
@@ -132,8 +123,8 @@ def append(R, S, run, elements, seed, status, start, end, wall, threads):
     ckpt = os.path.join(R, "run.ckpt.h5")
     stretch = {
         "index": len(prov["stretches"]), "status": status,
-        "commit": git("rev-parse", "HEAD"),
-        "uncommitted_changes": bool(git("status", "--porcelain", "--", "libice", "apps", "CMakeLists.txt")),
+        "commit": commit.removesuffix("+changes"),
+        "uncommitted_changes": commit.endswith("+changes"),
         "t_start_s": t_begin, "t_end_s": t_end,
         "steps": round((t_end - t_begin) / prov["dt_s"]),
         "wall_s": int(wall), "threads": int(threads) or os.cpu_count(),
@@ -161,7 +152,7 @@ if __name__ == "__main__":
         count(sys.argv[2])
     elif len(sys.argv) in (3, 4) and sys.argv[1] == "reached":
         reached(sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "")
-    elif len(sys.argv) == 12 and sys.argv[1] == "append":
+    elif len(sys.argv) == 13 and sys.argv[1] == "append":
         append(*sys.argv[2:])
     else:
-        fail("usage: provenance.py count PROVENANCE.json | reached PROVENANCE.json [UNTIL] | append R S RUN ELEMENTS SEED STATUS START END WALL THREADS")
+        fail("usage: provenance.py count PROVENANCE.json | reached PROVENANCE.json [UNTIL] | append R S RUN ELEMENTS SEED STATUS START END WALL THREADS COMMIT")

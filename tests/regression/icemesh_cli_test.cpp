@@ -2,6 +2,8 @@
 // must give one error line, a non-zero exit and no file at all.
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 #include "regression/cli_support.hpp"
 
 #include <sys/wait.h>
@@ -90,4 +92,17 @@ TEST_CASE("icemesh --help explains the subcommands", "[icemesh]") {
   CHECK(r.status == 0);
   for (const char* s : {"rect", "polygon", "disc", "ring", "info", "--thickness", "[m]"})
     CHECK((r.output.find(s) != std::string::npos || run("rect --help").output.find(s) != std::string::npos));
+}
+
+TEST_CASE("every tool's --version names the code version and the commit it was built from", "[icemesh][icesim][icefl][icerender]") {
+  // The commit is what ensemble provenance records: 40 hex digits, "+changes"
+  // when built from a modified tree, or "unknown" outside a git checkout.
+  const std::regex line(R"(^(icemesh|icesim|icefl|icerender) ice-fdem [0-9.]+, commit ([0-9a-f]{40}(\+changes)?|unknown)\n$)");
+  for (const char* tool : {"icemesh", "icesim", "icefl", "icerender"}) {
+    CAPTURE(tool);
+    const auto r = ice::test::run_tool(tool, "--version");
+    CHECK(r.status == 0);
+    CHECK(std::regex_match(r.output, line));
+    CHECK(r.output.rfind(tool, 0) == 0);
+  }
 }

@@ -32,6 +32,7 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
     f.set_attribute("/", "format", checkpoint_format);
     f.set_attribute("/", "format_version", "1");
     f.set_attribute("/", "code_version", code_version());
+    f.set_attribute("/", "code_commit", code_commit());
     f.set_attribute("/", "run_path", info.run_path);
     f.set_attribute("/", "output_path", info.output_path);
     f.write("/run/dt", std::vector<double>{info.dt});

@@ -72,6 +72,7 @@ RunWriter::RunWriter(const std::string& path, const Model& m, const std::string&
   f.set_attribute("/", "format_version", std::to_string(run_schema_version));
   f.set_attribute("/", "schema_version", std::to_string(run_schema_version));
   f.set_attribute("/", "code_version", code_version());
+  f.set_attribute("/", "code_commit", code_commit());
   f.set_attribute("/", "status", "running");
   f.write_string("/case", case_json);
 
