@@ -111,6 +111,13 @@ struct ContactWorkspace {
                                              // (not bonded, spheres within reach)
   std::vector<std::int64_t> live_order;      // the live candidates in the order the narrow phase takes them
   std::vector<std::uint8_t> need_world;      // per body: in a live candidate (its world shape is brought up to date)
+  // The active slots of each body, in candidate order (CSR: body i's are
+  // body_pairs[body_pair_start[i] .. body_pair_start[i + 1])), so that per-body
+  // sums over pairs run in parallel and add in the same order as a serial
+  // loop over the candidates. Made by the narrow phase.
+  std::vector<std::int32_t> body_pair_start;
+  std::vector<std::int64_t> body_pairs;
+  std::vector<std::int32_t> body_pair_fill;  // (scratch of the index)
   bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
   // Contact damping at the step's time level (contact/damping.cpp): per body.
   std::vector<Vec3> force_without_contacts, torque_without_contacts;  // gathered forces before the contacts

@@ -48,36 +48,32 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
   cw.mid_angular_velocity.resize(n);
   cw.body_damping.resize(n);
   cw.damped_body.assign(n, 0);
-  // Each body's own share of the pair dashpots, in candidate order.
   const ContactCoefficients& c = cw.coeff;
-  for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
-    if (!cw.slot_active[k]) continue;
-    const ContactSlot& slot = cw.slot[k];
-    if (!slot.active || !(slot.overlap.area > 0.0) || !(slot.overlap.volume > 0.0)) continue;
-    const int a = cw.candidates[k].a, b = cw.candidates[k].b;
-    const double cn = normal_damping_coefficient(c, slot.overlap.area, pair_reduced_mass(m, a, b));
-    if (!(cn > 0.0)) continue;
-    const Vec3 normal = slot.overlap.area_vector_a / slot.overlap.area;
-    const int ends[2] = {a, b};
-    const Vec3* arms[2] = {&slot.arm_a, &slot.arm_b};
-    for (int e = 0; e < 2; ++e) {
-      const int i = ends[e];
-      if (m.kind[i] != BodyKind::dynamic) continue;
-      Vec6 g;
-      g << normal, arms[e]->cross(normal);  // (the sign of g drops out of g g^T)
-      if (!cw.damped_body[i]) {
-        cw.body_damping[i].setZero();
-        cw.damped_body[i] = 1;
-      }
-      cw.body_damping[i].selfadjointView<Eigen::Lower>().rankUpdate(g, 0.5 * dt * cn);
-    }
-  }
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+  const bool indexed = cw.body_pair_start.size() == static_cast<std::size_t>(n) + 1;
+#pragma omp parallel for schedule(dynamic, 32) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     if (m.kind[i] != BodyKind::dynamic) {
       cw.mid_velocity[i] = m.kind[i] == BodyKind::driven ? s.velocity[i] : Vec3::Zero();
       cw.mid_angular_velocity[i].setZero();
       continue;
+    }
+    // The body's own share of its pairs' dashpots, in candidate order.
+    Eigen::Matrix<double, 6, 6>& D = cw.body_damping[i];
+    const int first = indexed ? cw.body_pair_start[i] : 0, last = indexed ? cw.body_pair_start[i + 1] : 0;
+    for (int e = first; e < last; ++e) {
+      const std::int64_t k = cw.body_pairs[e];
+      const ContactSlot& slot = cw.slot[k];
+      if (!(slot.overlap.area > 0.0) || !(slot.overlap.volume > 0.0)) continue;
+      const int a = cw.candidates[k].a, b = cw.candidates[k].b;
+      const double cn = normal_damping_coefficient(c, slot.overlap.area, pair_reduced_mass(m, a, b));
+      const Vec3 normal = slot.overlap.area_vector_a / slot.overlap.area;
+      Vec6 g;
+      g << normal, (i == a ? slot.arm_a : slot.arm_b).cross(normal);  // (the sign of g drops out of g g^T)
+      if (!cw.damped_body[i]) {
+        D.setZero();
+        cw.damped_body[i] = 1;
+      }
+      D.selfadjointView<Eigen::Lower>().rankUpdate(g, 0.5 * dt * cn);
     }
     const Mat3& R = w.rotation[i];  // (the drive stage's; contact_pipeline makes its own)
     if (!cw.damped_body[i]) {
@@ -86,7 +82,6 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
           s.angular_velocity[i] + 0.5 * dt * (R * (m.inv_inertia[i] * (R.transpose() * w.torque[i])));
       continue;
     }
-    Eigen::Matrix<double, 6, 6>& D = cw.body_damping[i];
     D.topLeftCorner<3, 3>().diagonal().array() += m.mass[i];
     D.bottomRightCorner<3, 3>() += R * m.inertia[i] * R.transpose();  // (only its lower half is read)
     Vec6 f;

@@ -1,24 +1,36 @@
-// The contact slots into per-body forces, in candidate order (called by the
-// gather stage, src/physics/gather.cpp).
+// The contact slots into per-body forces (called by the gather stage,
+// src/physics/gather.cpp, and by contact_damping with the final forces).
+// Each body adds its pairs in candidate order (ContactWorkspace::body_pairs),
+// the order of a serial loop over the candidates, so the sums are the same
+// for any thread count.
 #include "contact/contact.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 
-void gather_contacts(const Model& m, const State& s, Workspace& w) {
+void gather_contacts(const Model& m, const State&, Workspace& w) {
   if (!m.switches.contact) return;
   const ContactWorkspace& cw = w.contact;
-  const std::size_t nb = w.force.size();
-  const bool compact = cw.slot_active.size() == cw.slot.size();
-  for (std::size_t k = 0; k < cw.candidates.size(); ++k) {
-    if (!(compact ? cw.slot_active[k] : cw.slot[k].active)) continue;
-    const ContactSlot& slot = cw.slot[k];
-    if (!slot.active) continue;
-    const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
-    if (a >= nb || b >= nb) continue;
-    w.force[a] -= slot.force_b;
-    w.torque[a] += slot.torque_a;
-    w.force[b] += slot.force_b;
-    w.torque[b] += slot.torque_b;
+  const int n = static_cast<int>(w.force.size());
+  if (cw.body_pair_start.size() != static_cast<std::size_t>(n) + 1) return;  // (no contact stage yet)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+  for (int i = 0; i < n; ++i) {
+    const int first = cw.body_pair_start[i], last = cw.body_pair_start[i + 1];
+    if (first == last) continue;
+    Vec3 f = w.force[i], t = w.torque[i];
+    for (int e = first; e < last; ++e) {
+      const std::int64_t k = cw.body_pairs[e];
+      const ContactSlot& slot = cw.slot[k];
+      if (cw.candidates[k].a == i) {
+        f -= slot.force_b;
+        t += slot.torque_a;
+      } else {
+        f += slot.force_b;
+        t += slot.torque_b;
+      }
+    }
+    w.force[i] = f;
+    w.torque[i] = t;
   }
 }
 

@@ -282,6 +282,31 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
 
 }  // namespace
 
+// The active slots per body, in candidate order (ContactWorkspace::body_pairs).
+void index_active_pairs(const Model& m, ContactWorkspace& cw) {
+  const int n = m.body_count();
+  cw.body_pair_start.assign(n + 1, 0);
+  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    if (!cw.slot_active[k] || !cw.slot[k].active) continue;
+    const ContactCandidate& cd = cw.candidates[k];
+    if (cd.a >= n || cd.b >= n) continue;
+    ++cw.body_pair_start[cd.a + 1];
+    ++cw.body_pair_start[cd.b + 1];
+  }
+  for (int i = 0; i < n; ++i) cw.body_pair_start[i + 1] += cw.body_pair_start[i];
+  cw.body_pairs.resize(cw.body_pair_start[n]);
+  std::vector<std::int32_t>& next = cw.body_pair_fill;
+  next.assign(cw.body_pair_start.begin(), cw.body_pair_start.end() - 1);
+  for (std::int64_t k = 0; k < ncand; ++k) {
+    if (!cw.slot_active[k] || !cw.slot[k].active) continue;
+    const ContactCandidate& cd = cw.candidates[k];
+    if (cd.a >= n || cd.b >= n) continue;
+    cw.body_pairs[next[cd.a]++] = k;
+    cw.body_pairs[next[cd.b]++] = k;
+  }
+}
+
 void contact_forces(const Model& m, State& s, Workspace& w) {
   if (!m.switches.contact) {
     s.structure_force.assign(m.structures.size(), Vec3::Zero());
@@ -296,6 +321,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
   cull_candidates(m, s, cw);
   order_live_candidates(cw);
   narrow_loop(m, s, cw);
+  index_active_pairs(m, cw);
 }
 
 }  // namespace ice
