@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
       "  icefl envelope run1.h5 run2.h5 ... -o envelope.csv --plot envelope.png\n"
       "\n"
       "Outputs (from the stem of -o): fl.csv, fl.stats.json, fl.events.csv, fl.events.json, fl.raw.csv (with\n"
-      "--resample); envelope.csv and envelope.runs.csv. Every file is written to a temporary and renamed."};
+      "--resample); envelope.csv and envelope.runs.csv. Every file is written to a temporary and renamed.",
+      "icefl"};
   app.set_help_flag("-h,--help", "Print this help and exit");
 
   ice::FLJob job;

@@ -1,6 +1,7 @@
 // icerender: off-screen pictures and videos of an icesim run (OSMesa).
 // Argument parsing only; the work is in librender (icerender/*.hpp).
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -22,10 +23,6 @@ Vec3 vec3(const std::vector<double>& v, const char* name) {
   return Vec3(v[0], v[1], v[2]);
 }
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 int run(int argc, char** argv) {
   CLI::App app{
       "icerender: off-screen OpenGL (OSMesa) pictures of an icesim run.\n"
@@ -37,7 +34,8 @@ int run(int argc, char** argv) {
       "  icerender run.h5 -o last.png --camera iso --color damage          # the last frame\n"
       "  icerender run.h5 -o frames/ --from 10 --to 40 --every 0.5 --inset  # a sequence with the F-L inset\n"
       "  icerender run.h5 -o events/ --events events.json --camera edge --video events.mp4\n"
-      "Units: times in s, lengths in m, speeds in m/s."};
+      "Units: times in s, lengths in m, speeds in m/s.",
+      "icerender"};
   app.set_help_flag("-h,--help", "show this help and exit");
   std::string run_path, out, spec_path, camera, colour, damage, events_path, video;
   std::vector<double> eye, target, up, range;
@@ -117,13 +115,21 @@ int run(int argc, char** argv) {
   if (!video.empty() && !ffmpeg_available())
     throw Error("--video needs ffmpeg, which is not on PATH (apt-get install ffmpeg); nothing rendered");
 
+  // The output is decided before the run is read: FILE.png (any case) is one
+  // image; another picture format is refused; anything else is a folder.
+  std::string extension = std::filesystem::path(out).extension().string();
+  for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* other : {".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".gif", ".webp", ".pdf", ".svg", ".eps"})
+    if (extension == other)
+      throw Error("-o " + out + ": icerender writes PNG images; give FILE.png for one image or a folder for a sequence");
+  const bool single = extension == ".png";
+
   RunReader reader(run_path);
   SceneModel scene = scene_from_run(reader);
   RunFrames source(reader);
   const std::vector<double> times = source.frame_times();
   if (times.empty()) throw Error(run_path + ": the run has no frames yet");
 
-  const bool single = ends_with(out, ".png");
   const bool one = single || last || time || frame_index;
   std::vector<SequenceFrame> frames;
   if (!events_path.empty()) {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "ice/run_case.hpp"
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--resume", o.resume, "continue bit for bit from a checkpoint (its case is used)")->check(CLI::ExistingFile);
   app.add_flag("--force", o.force, "accept a time.dt above the estimated stable limit");
   bool quiet = false;
-  app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.add_flag("-q,--quiet", quiet, "no progress and no summary (warnings and errors still go to stderr)");
   bool output_given = false;
   app.set_version_flag("--version", std::string("icesim ") + ice::code_version() + ", commit " + ice::code_commit());
   try {
@@ -57,6 +58,10 @@ int main(int argc, char** argv) {
   }
   if (!o.resume.empty() && !output_given) o.output.clear();  // the checkpoint's output
   o.progress = !quiet;
+  // -q: no summary either (the --check report is what was asked for);
+  // warnings and errors still go to stderr.
+  std::ostringstream discarded;
+  if (quiet && !o.check) o.out = &discarded;
   try {
     const ice::RunResult r = ice::run_case(o);
     return r.status == "interrupted" ? 130 : 0;

@@ -15,6 +15,7 @@
 
 #include "icerender/overlay.hpp"
 #include "ice/util/atomic_file.hpp"
+#include "ice/util/format.hpp"
 
 extern char** environ;
 
@@ -34,7 +35,7 @@ SequenceFrame nearest_frame(const std::vector<double>& times, double t) {
 
 std::vector<SequenceFrame> frames_between(const std::vector<double>& times, double from, double to, double every) {
   if (times.empty()) throw Error("the run has no frames");
-  if (!(to >= from)) throw Error("--to (" + std::to_string(to) + " s) is before --from (" + std::to_string(from) + " s)");
+  if (!(to >= from)) throw Error("--to (" + fmt(to) + " s) is before --from (" + fmt(from) + " s)");
   from = std::max(from, times.front());
   to = std::min(to, times.back());
   const double eps = 1e-9 * std::max(1.0, std::abs(times.back()));
@@ -51,8 +52,8 @@ std::vector<SequenceFrame> frames_between(const std::vector<double>& times, doub
     }
   }
   if (out.empty())
-    throw Error("no stored frame between " + std::to_string(from) + " s and " + std::to_string(to) +
-                " s (the run has frames from " + std::to_string(times.front()) + " s to " + std::to_string(times.back()) + " s)");
+    throw Error("no stored frame between " + fmt(from) + " s and " + fmt(to) +
+                " s (the run has frames from " + fmt(times.front()) + " s to " + fmt(times.back()) + " s)");
   return out;
 }
 

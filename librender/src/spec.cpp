@@ -1,4 +1,5 @@
 #include "icerender/spec.hpp"
+#include "ice/util/format.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -102,7 +103,7 @@ void validate(const RenderSpec& s) {
     throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " out of range (16..8192 px)");
   if (s.samples != 0 && s.samples != 1 && s.samples != 4) throw Error("samples must be 1, 4 or 0 (auto)");
   if (s.range && !(s.range->hi > s.range->lo))
-    throw Error("colour range [" + std::to_string(s.range->lo) + ", " + std::to_string(s.range->hi) +
+    throw Error("colour range [" + fmt(s.range->lo) + ", " + fmt(s.range->hi) +
                 "] is empty (need lo < hi)");
   if (s.camera == "custom") {
     const Camera& c = s.custom_camera;

@@ -112,5 +112,10 @@ TEST_CASE("icefl: bad input is one error line, a non-zero exit and no output", "
   expect_one_error_line(icefl(d / "good.h5" + out + " --resample -1"), 2, "--resample");
   expect_one_error_line(icefl(d / "good.h5" + out + " --no-such-option"), 2, "--no-such-option");
   expect_one_error_line(icefl(d / "good.h5"), 1, "no output file");
+  // Event thresholds are checked before anything is written.
+  expect_one_error_line(icefl(d / "good.h5" + out + " --drop-ratio 2"), 1, "--drop-ratio");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --min-peak-fraction -0.5"), 1, "--min-peak-fraction");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --drop-time 0"), 1, "--drop-time");
+  expect_one_error_line(icefl("envelope " + d / "good.h5" + " -o " + d / "env.csv --drop-ratio 0"), 1, "--drop-ratio");
   CHECK(d.files() == 4);  // the four input files only
 }

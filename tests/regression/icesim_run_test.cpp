@@ -293,6 +293,20 @@ TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression]
     percent = std::stoi((*it)[1]);
   CHECK(percent >= 45);
   CHECK(percent <= 55);
+
+  // Run to the end: the last line says 100 %, however the steps' times round.
+  std::ostringstream end_log;
+  RunOptions third = options(d, "run.h5", 0.03, sink);
+  third.case_path.clear();
+  third.resume = d / "run.ckpt.h5";
+  third.progress = true;
+  third.log = &end_log;
+  REQUIRE(run_case(third).status == "complete");
+  const std::string end_text = end_log.str();
+  INFO(end_text);
+  for (auto it = std::sregex_iterator(end_text.begin(), end_text.end(), line); it != std::sregex_iterator(); ++it)
+    percent = std::stoi((*it)[1]);
+  CHECK(percent == 100);
 }
 
 TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and checkpoints", "[regression][icesim]") {

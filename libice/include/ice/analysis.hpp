@@ -113,6 +113,8 @@ struct PeakEvent {
 };
 
 std::vector<PeakEvent> find_peak_events(const FLRecord& record, const EventThresholds& thresholds = {});
+// Throws ice::Error naming the option when a threshold is out of range.
+void check_thresholds(const EventThresholds& thresholds);
 
 struct LinearFit {
   double slope = 0.0, intercept = 0.0;

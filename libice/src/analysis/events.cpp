@@ -57,12 +57,17 @@ class RangeTree {
 
 }  // namespace
 
-std::vector<PeakEvent> find_peak_events(const FLRecord& r, const EventThresholds& th) {
+void check_thresholds(const EventThresholds& th) {
   if (!(th.min_drop_ratio > 0.0) || th.min_drop_ratio > 1.0)
-    throw Error("event drop ratio must be in (0, 1]");
-  if (!(th.max_drop_time > 0.0)) throw Error("event drop time must be positive (seconds)");
-  if (th.min_peak_fraction < 0.0 || th.min_peak_fraction > 1.0)
-    throw Error("event peak fraction must be in [0, 1]");
+    throw Error("--drop-ratio (event drop ratio) must be in (0, 1], not " + std::to_string(th.min_drop_ratio));
+  if (!(th.max_drop_time > 0.0)) throw Error("--drop-time (event drop time) must be positive (seconds)");
+  if (!(th.min_peak_fraction >= 0.0) || th.min_peak_fraction > 1.0)
+    throw Error("--min-peak-fraction (event peak fraction) must be in [0, 1], not " + std::to_string(th.min_peak_fraction));
+  if (!(th.min_peak_force >= 0.0)) throw Error("--min-peak must be a force >= 0 N");
+}
+
+std::vector<PeakEvent> find_peak_events(const FLRecord& r, const EventThresholds& th) {
+  check_thresholds(th);
   const std::vector<double>& F = r.horizontal;
   const std::size_t n = F.size();
   std::vector<PeakEvent> events;

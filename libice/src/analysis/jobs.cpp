@@ -73,6 +73,7 @@ std::string output_stem(const std::string& csv_path) {
 std::string run_fl_job(const FLJob& job) {
   if (job.output.empty()) throw Error("no output file given (-o fl.csv)");
   check_options(job.resample, job.lowpass, job.contact_threshold);
+  check_thresholds(job.thresholds);
   check_outputs(job.output, job.plot);  // before the (possibly long) read
   const ReferenceCurve reference = job.reference.empty() ? ReferenceCurve{} : read_reference_csv(job.reference);
 
@@ -154,6 +155,7 @@ std::string run_envelope_job(const EnvelopeJob& job) {
   if (job.runs.empty()) throw Error("envelope needs at least one run file");
   if (job.output.empty()) throw Error("no output file given (-o envelope.csv)");
   check_options(job.resample, job.lowpass, job.contact_threshold);
+  check_thresholds(job.thresholds);
   check_outputs(job.output, job.plot);
   const ReferenceCurve reference = job.reference.empty() ? ReferenceCurve{} : read_reference_csv(job.reference);
 

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "util/format.hpp"
+#include "ice/util/format.hpp"
 
 namespace ice {
 

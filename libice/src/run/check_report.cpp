@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "ice/run_case.hpp"
-#include "util/format.hpp"
+#include "ice/util/format.hpp"
 
 namespace ice {
 

@@ -43,6 +43,8 @@ void Progress::draw(double time, double L, std::int64_t broken, std::int64_t ste
   // Shown: the share of the whole run (a resumed run starts where it was);
   // the ETA comes from this session's pace.
   const double done = t_end_ > 0 ? std::clamp(time / t_end_, 0.0, 1.0) : 1.0;
+  // (the sum of the steps may end a rounding error short of t_end: 100 %, not 99 %)
+  const int percent = time >= t_end_ - 1e-9 * std::max(1.0, t_end_) ? 100 : static_cast<int>(100 * done);
   char info[200];
   std::snprintf(info, sizeof info, "t = %.3f / %.3f s  L = %.3f m  %.0f steps/s  %s %s  broken beams %lld", time,
                 t_end_, L, rate, final ? "wall" : "ETA", duration(final ? wall : eta).c_str(),
@@ -51,10 +53,10 @@ void Progress::draw(double time, double L, std::int64_t broken, std::int64_t ste
     const int width = 24, filled = static_cast<int>(done * width);
     std::string bar(static_cast<size_t>(filled), '#');
     bar.append(static_cast<size_t>(width - filled), '.');
-    out_ << "\r[" << bar << "] " << static_cast<int>(100 * done) << "%  " << info << "\033[K";
+    out_ << "\r[" << bar << "] " << percent << "%  " << info << "\033[K";
     if (final) out_ << "\n";
   } else {
-    out_ << "icesim: " << static_cast<int>(100 * done) << "%  " << info << "\n";
+    out_ << "icesim: " << percent << "%  " << info << "\n";
   }
   out_.flush();
 }

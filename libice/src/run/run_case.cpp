@@ -23,7 +23,7 @@
 #include "ice/step.hpp"
 #include "ice/time_step.hpp"
 #include "run/progress.hpp"
-#include "util/format.hpp"
+#include "ice/util/format.hpp"
 
 namespace ice {
 

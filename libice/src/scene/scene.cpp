@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "ice/time_step.hpp"
-#include "util/format.hpp"
+#include "ice/util/format.hpp"
 
 namespace ice {
 

@@ -1,6 +1,8 @@
 // Sequences: frame selection, events files, the series-wide colour range,
 // resumable rendering from a run file, the resolved spec and bad input.
 #include <catch2/catch.hpp>
+
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -38,6 +40,9 @@ TEST_CASE("frames_between picks the nearest stored frames once each, in order", 
   CHECK(frames_between(t, 1.0, 10.0, 0.0).size() == 4);
   CHECK_THROWS_AS(frames_between(t, 2.0, 1.0, 0.1), Error);
   CHECK_THROWS_AS(frames_between({}, 0, 1, 0.1), Error);
+  // Messages print times readably, also the open end of a range (DBL_MAX).
+  CHECK_THROWS_WITH(frames_between(t, 1e308, std::numeric_limits<double>::max(), 0.1),
+                    "no stored frame between 1e+308 s and 2.5 s (the run has frames from 0 s to 2.5 s)");
   CHECK(nearest_frame(t, 1.26).frame == 3);
   CHECK(nearest_frame(t, 99).frame == 5);
 }
