@@ -11,7 +11,7 @@ cd "${1:-$(dirname "$0")/..}"
 declare -A rank=([util]=0 [geometry]=1 [mesh]=2 [model]=3 [contact]=4 [physics]=5 [step]=6 [io]=6
                  [scene]=7 [analysis]=7 [run]=8 [render]=8 [apps]=9)
 # The module each public header (libice/include/ice/) belongs to.
-declare -A owner=([types.hpp]=util [version.hpp]=util [util/atomic_file.hpp]=util [util/h5.hpp]=util [util/format.hpp]=util
+declare -A owner=([types.hpp]=util [version.hpp]=util [util/atomic_file.hpp]=util [util/h5.hpp]=util [util/format.hpp]=util [util/memory.hpp]=util
                   [geometry.hpp]=geometry [mesh.hpp]=mesh
                   [model.hpp]=model [state.hpp]=model [structures.hpp]=model [workspace.hpp]=model
                   [contact_workspace.hpp]=model [stage.hpp]=model

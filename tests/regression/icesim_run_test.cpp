@@ -355,6 +355,14 @@ TEST_CASE("icesim: bad input gives one clear error and writes nothing", "[regres
     RunOptions o = options(d, "no_such_folder/run.h5", 0.01, sink);
     CHECK_THROWS_WITH(run_case(o), Catch::Contains("does not exist"));
   }
+  for (const bool check : {false, true}) {
+    // A sheet no machine here can hold is refused at once, with the estimate,
+    // with and without --check (1e9 elements: about 12 TB).
+    RunOptions o = options(d, "run.h5", 0.01, sink);
+    o.sets = {"mesh.elements=1e9"};
+    o.check = check;
+    CHECK_THROWS_WITH(run_case(o), Catch::Contains("1e+09 elements needs about 12 TB of memory"));
+  }
   CHECK(!fs::exists(d / "run.h5"));
   CHECK(!fs::exists(d / "run.h5.partial"));
   CHECK(!fs::exists(d / "run.ckpt.h5"));

@@ -86,6 +86,12 @@ Outline read_polygon_file(const std::string& path);
 void validate_outline(const Outline& outline);
 double outline_area(const Outline& outline);  // outer minus holes [m^2]
 
+// Memory [bytes] generating a sheet of this many elements takes (measured:
+// 21 MB at 4 000 elements, 65 MB at 36 709; estimated with a margin as
+// 16 MB + 1.6 kB per element). make_sheet_mesh refuses a sheet whose
+// estimate exceeds the machine's memory, before it takes any.
+double mesh_memory_estimate(double elements);
+
 // Centroidal Voronoi tessellation (docs/theory.md, "Mesh and beam lattice"):
 //  - n = options.elements, or round(area / element_size^2) generators drawn
 //    uniformly in the outline from options.seed (std::mt19937_64, own mapping

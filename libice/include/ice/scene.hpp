@@ -25,6 +25,14 @@ struct SceneSummary {
   double sheet_x_min = 0.0, sheet_x_max = 0.0, sheet_y_min = 0.0, sheet_y_max = 0.0;  // [m]
 };
 
+// Memory [bytes] a run of a sheet of this many elements takes: model,
+// workspace with its contact candidates, run-file buffers (measured: 50 MB
+// for the 1 422-element validation case in its rubble phase, 55 MB for
+// 4 000 elements, 295 MB for 36 709 intact; estimated with a margin as
+// 32 MB + 12 kB per element). build_model refuses a sheet whose estimate
+// exceeds the machine's memory.
+double run_memory_estimate(double elements);
+
 // Builds and finalizes the model. Model::dt is the case's dt (0 when
 // automatic; choose_time_step sets it).
 Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary = nullptr);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "ice/mesh.hpp"
+#include "ice/util/memory.hpp"
 #include "mesh/lattice.hpp"
 #include "mesh/region.hpp"
 #include "mesh/voronoi.hpp"
@@ -275,6 +276,8 @@ Tessellation tessellate(const Region& region, int count, const MeshOptions& opt,
 
 }  // namespace
 
+double mesh_memory_estimate(double elements) { return 16e6 + 1.6e3 * elements; }
+
 SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
   validate_outline(outline);
   if (!(opt.thickness > 0) || !std::isfinite(opt.thickness))
@@ -306,6 +309,11 @@ SheetMesh make_sheet_mesh(const Outline& outline, const MeshOptions& opt) {
   } else {
     throw Error("give either the number of elements or the element size");
   }
+  const double need = mesh_memory_estimate(n), have = physical_memory_bytes();
+  if (have > 0.0 && need > have)
+    throw Error(std::to_string(n) + " elements need about " + bytes_text(need) + " of memory to mesh (" +
+                bytes_text(mesh_memory_estimate(1) - mesh_memory_estimate(0)) + " per element), more than this machine's " +
+                bytes_text(have) + ": use fewer elements");
 
   // Split cells (non-convex outlines only) add elements: lower the
   // generator count until the element count is n.

@@ -8,6 +8,7 @@
 
 #include "ice/time_step.hpp"
 #include "ice/util/format.hpp"
+#include "ice/util/memory.hpp"
 
 namespace ice {
 
@@ -38,6 +39,19 @@ ConvexPolyhedron rotated_slab(const Mat3& R, const Vec3& origin, double a, doubl
 
 }  // namespace
 
+double run_memory_estimate(double elements) { return 32e6 + 12e3 * elements; }
+
+namespace {
+// Refuses a run the machine cannot hold, before any of it is made.
+void require_run_memory(double elements) {
+  const double need = run_memory_estimate(elements), have = physical_memory_bytes();
+  if (have > 0.0 && need > have)
+    throw Error("a run of " + fmt(elements) + " elements needs about " + bytes_text(need) + " of memory (" +
+                bytes_text(run_memory_estimate(1) - run_memory_estimate(0)) + " per element), more than this machine's " +
+                bytes_text(have) + ": use fewer elements");
+}
+}  // namespace
+
 SheetMesh case_mesh(const Case& c) {
   SheetMesh mesh;
   if (!c.mesh.file.empty()) {
@@ -50,6 +64,13 @@ SheetMesh case_mesh(const Case& c) {
   const Outline outline = c.mesh.shape == "rect"   ? rect_outline(c.mesh.width, c.mesh.length)
                           : c.mesh.shape == "disc" ? disc_outline(c.mesh.radius)
                                                    : ring_outline(c.mesh.inner_radius, c.mesh.radius);
+  // (before meshing, which would take long for a run too large anyway)
+  const double pi = 3.141592653589793;
+  const double area = c.mesh.shape == "rect"   ? c.mesh.width * c.mesh.length
+                      : c.mesh.shape == "disc" ? pi * c.mesh.radius * c.mesh.radius
+                                               : pi * (c.mesh.radius * c.mesh.radius - c.mesh.inner_radius * c.mesh.inner_radius);
+  const double size = c.mesh.options.element_size;
+  require_run_memory(c.mesh.options.elements > 0 ? c.mesh.options.elements : size > 0 ? std::round(area / (size * size)) : 0.0);
   return make_sheet_mesh(outline, c.mesh.options);
 }
 
@@ -96,6 +117,7 @@ std::vector<int> driven_cells(const Case& c, const SheetMesh& mesh) {
 }
 
 Model build_model(const Case& c, const SheetMesh& mesh, SceneSummary* summary) {
+  require_run_memory(static_cast<double>(mesh.cells.size()));
   if (mesh.cells.empty()) throw Error("the mesh has no cells");
   if (std::abs(mesh.thickness - c.ice_thickness) > 1e-9 * c.ice_thickness)
     throw Error("the mesh has thickness " + fmt(mesh.thickness) + " m but the case's ice.thickness is " +

@@ -373,3 +373,15 @@ TEST_CASE("bad input is rejected with ice::Error", "[mesh]") {
   o.regions["x"] = "q<1";
   CHECK_THROWS_AS(make_sheet_mesh(rect_outline(1, 3), o), Error);
 }
+
+TEST_CASE("a sheet larger than the machine's memory is refused before meshing, with the estimate", "[mesh]") {
+  // 1e9 elements: about 1.6 TB by mesh_memory_estimate, beyond any machine this runs on.
+  MeshOptions o;
+  o.thickness = 0.045;
+  o.elements = 1000000000;
+  CHECK(mesh_memory_estimate(1e9) == Approx(1.6e12).epsilon(0.01));
+  CHECK_THROWS_WITH(make_sheet_mesh(rect_outline(4.6, 17.5), o),
+                    Catch::Contains("1000000000 elements need about 1.6 TB of memory to mesh (1.6 kB per element)"));
+  // The estimate bounds what meshing takes: 36 709 elements measured 65 MB.
+  CHECK(mesh_memory_estimate(36709) > 65e6);
+}
