@@ -25,6 +25,14 @@ struct SceneSummary {
   double sheet_x_min = 0.0, sheet_x_max = 0.0, sheet_y_min = 0.0, sheet_y_max = 0.0;  // [m]
 };
 
+// What is wrong with a scene that still runs, one line each (empty when
+// nothing is): the sheet not pushed (drive off or speed 0) while there is a
+// structure; a structure outside the path of the pushed sheet (beside it,
+// or behind it); ice elements that start inside a structure (a cone
+// centred inside the sheet). icesim prints them in --check and as
+// warnings when a run starts.
+std::vector<std::string> scene_warnings(const Case& c, const Model& m);
+
 // Memory [bytes] a run of a sheet of this many elements takes: model,
 // workspace with its contact candidates, run-file buffers (measured: 50 MB
 // for the 1 422-element validation case in its rubble phase, 55 MB for

@@ -23,6 +23,11 @@ std::string check_report(const Case& c, const SceneSummary& s, const TimeStepCho
     << "dt                " << fmt(t.dt, 4) << " s" << (t.automatic ? " (auto: safety_factor x limit)" : " (time.dt)")
     << (std::isfinite(t.limit) ? " = " + fmt(t.fraction(), 3) + " of the limit" : std::string()) << "\n"
     << "steps             " << std::llround(c.duration / t.dt) << " for " << fmt(c.duration) << " s\n";
+  const std::vector<std::string> warnings = scene_warnings(c, m);
+  if (!warnings.empty()) {
+    o << "# warnings\n";
+    for (const std::string& w : warnings) o << "warning: " << w << "\n";
+  }
   return o.str();
 }
 

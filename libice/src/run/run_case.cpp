@@ -358,6 +358,8 @@ RunResult run_case(const RunOptions& opt) {
   }
   const double t_end = opt.until > 0 ? opt.until : r.c.duration;
   const std::int64_t end_step = std::llround(t_end / r.m.dt);
+  if (opt.resume.empty())
+    for (const std::string& w : scene_warnings(r.c, r.m)) log << "icesim: warning: " << w << "\n";
   State s;
   RunOutputs o = open_outputs(opt, r, end_step, t_end, s, log);
   Workspace w;

@@ -39,6 +39,62 @@ ConvexPolyhedron rotated_slab(const Mat3& R, const Vec3& origin, double a, doubl
 
 }  // namespace
 
+std::vector<std::string> scene_warnings(const Case& c, const Model& m) {
+  std::vector<std::string> warnings;
+  if (m.structures.empty()) return warnings;
+  const bool pushed = c.drive.enabled && c.drive.speed > 0.0;
+  if (!pushed)
+    warnings.push_back(c.drive.enabled ? "drive.speed = 0: the sheet is not pushed, so the ice only reaches a structure by drifting"
+                                       : "drive.enabled = false: the sheet is not pushed, so the ice only reaches a structure by drifting");
+  // Plan extents across and along the drive direction (horizontal part).
+  Vec3 along(c.drive.direction.x(), c.drive.direction.y(), 0.0);
+  if (along.norm() < 1e-12) along = Vec3(-1, 0, 0);
+  along.normalize();
+  const Vec3 across(along.y(), -along.x(), 0.0);  // (+y for the default drive in -x)
+  struct Span {
+    double lo = INFINITY, hi = -INFINITY;
+    void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+  };
+  Span sheet_across, sheet_along;
+  const int n = m.body_count();
+  for (int i = 0; i < n; ++i) {
+    if (m.role[i] != BodyRole::ice) continue;
+    for (const Vec3& v : m.shape[i].vertices) {  // (every body starts unrotated)
+      const Vec3 x = v + m.initial_position[i];
+      sheet_across.add(x.dot(across));
+      sheet_along.add(x.dot(along));
+    }
+  }
+  for (const Structure& st : m.structures) {
+    // (the ice cover stands beside the strip by design)
+    if (!st.bodies.empty() && m.role[st.bodies.front()] == BodyRole::ice_cover) continue;
+    Span across_s;
+    double along_sum = 0.0;  // (the structure's middle along the drive: a plane's toe may reach under the sheet)
+    std::size_t vertices = 0;
+    std::int64_t inside = 0;
+    for (int b : st.bodies) {
+      const ConvexPolyhedron world = m.shape[b].transformed(Mat3::Identity(), m.initial_position[b]);
+      for (const Vec3& x : world.vertices) across_s.add(x.dot(across)), along_sum += x.dot(along), ++vertices;
+      for (int i = 0; i < n; ++i) {
+        if (m.role[i] != BodyRole::ice) continue;
+        bool in = true;
+        for (const Plane& pl : world.planes) in = in && pl.signed_distance(m.initial_position[i]) < 0.0;
+        inside += in;
+      }
+    }
+    if (inside > 0)
+      warnings.push_back(std::to_string(inside) + " ice elements start inside structure '" + st.name +
+                         "' (their centroids are within it at t = 0): place it beside the sheet, or cut the sheet round it");
+    if (across_s.hi < sheet_across.lo || across_s.lo > sheet_across.hi)
+      warnings.push_back("structure '" + st.name + "' is beside the path of the sheet (across the drive from " +
+                         fmt(across_s.lo, 4) + " to " + fmt(across_s.hi, 4) + " m, the sheet from " + fmt(sheet_across.lo, 4) +
+                         " to " + fmt(sheet_across.hi, 4) + " m): the ice will not reach it");
+    else if (pushed && vertices > 0 && along_sum / static_cast<double>(vertices) < sheet_along.lo)
+      warnings.push_back("structure '" + st.name + "' is behind the sheet: drive.direction pushes the ice away from it");
+  }
+  return warnings;
+}
+
 double run_memory_estimate(double elements) { return 32e6 + 12e3 * elements; }
 
 namespace {

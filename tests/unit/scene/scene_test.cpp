@@ -225,3 +225,34 @@ TEST_CASE("scene: external loads split equally over their cells", "[io][scene]")
   CHECK((total - Vec3(1, 0, -6)).norm() < 1e-12);
   CHECK(external_forces(small_case(), mesh, m).empty());
 }
+
+TEST_CASE("scene_warnings: an unpushed sheet, a structure beside or behind its path, ice inside a structure", "[io][scene]") {
+  const auto warnings_of = [](const std::string& extra) {
+    const Case c = small_case(extra);
+    return scene_warnings(c, build_model(c, case_mesh(c)));
+  };
+  // The 1 x 2 m sheet (x 0 .. 2, y -0.5 .. 0.5) pushed in -x onto a plane at its x = 0 end: nothing to say.
+  CHECK(warnings_of(R"("structures": [{"type": "inclined_plane"}])").empty());
+  CHECK(warnings_of("").empty());  // no structure, no drive to check
+  const auto only = [](const std::vector<std::string>& w, const std::string& text) {
+    INFO(w.size() << " warnings; first: " << (w.empty() ? std::string() : w.front()));
+    return w.size() == 1 && w.front().find(text) != std::string::npos;
+  };
+  CHECK(only(warnings_of(R"("structures": [{"type": "inclined_plane"}], "drive": {"speed": 0})"), "drive.speed = 0"));
+  CHECK(only(warnings_of(R"("structures": [{"type": "inclined_plane", "y": 50, "width": 1.0}])"),
+             "'plane' is beside the path of the sheet (across the drive from 49.5 to 50.5 m, the sheet from -0.5 to 0.5 m)"));
+  CHECK(only(warnings_of(R"("structures": [{"type": "inclined_plane"}], "drive": {"direction": [1, 0, 0]})"),
+             "'plane' is behind the sheet"));
+  // A cone of 0.3 m waterline radius centred at x = 1 inside the sheet: the
+  // elements whose centroids it holds, counted exactly.
+  const Case c = small_case(R"("structures": [{"type": "cone", "placement": "centred", "x": 1.0, "waterline_radius": 0.3, "top": 0.2, "bottom": -0.2}])");
+  const Model m = build_model(c, case_mesh(c));
+  std::int64_t inside = 0;
+  for (int i = 0; i < m.body_count(); ++i) {
+    if (m.role[i] != BodyRole::ice) continue;
+    const int cone = m.structures.at(0).bodies.at(0);
+    inside += plane_distance(m, cone, m.initial_position[i]) < 0.0;
+  }
+  REQUIRE(inside > 0);
+  CHECK(only(scene_warnings(c, m), std::to_string(inside) + " ice elements start inside structure 'cone'"));
+}
