@@ -97,10 +97,13 @@ void require_run_file_matches(const std::string& run, const std::string& checkpo
     const double slack = 1e-9 * std::max(1.0, s.time);
     return t <= s.time + slack && t > s.time - interval - slack;
   };
-  if (ckpt.run_frames > 0 && !near_checkpoint(r.frame_times()[static_cast<size_t>(ckpt.run_frames - 1)], steps_for(c.output.frame_interval, dt) * dt))
+  const double frame_step = steps_for(c.output.frame_interval, dt) * dt;
+  const double sample_step = steps_for(c.output.load_interval, dt) * dt;
+  if (ckpt.run_frames > 0 && !near_checkpoint(r.frame_times()[static_cast<size_t>(ckpt.run_frames - 1)], frame_step))
     throw Error(what + "its frame " + std::to_string(ckpt.run_frames) + " is not the last before t = " + fmt(s.time) + " s");
-  if (ckpt.run_samples > 0 && !near_checkpoint(r.loads().time[static_cast<size_t>(ckpt.run_samples - 1)], steps_for(c.output.load_interval, dt) * dt))
-    throw Error(what + "its load sample " + std::to_string(ckpt.run_samples) + " is not the last before t = " + fmt(s.time) + " s");
+  if (ckpt.run_samples > 0 && !near_checkpoint(r.loads().time[static_cast<size_t>(ckpt.run_samples - 1)], sample_step))
+    throw Error(what + "its load sample " + std::to_string(ckpt.run_samples) + " is not the last before t = " +
+                fmt(s.time) + " s");
 }
 
 // What the run is: its case, mesh and model with the time step set.
@@ -198,7 +201,8 @@ RunOutputs open_outputs(const RunOptions& opt, const ResolvedRun& r, std::int64_
     // Continue the run file beside the checkpoint: the partial one of an
     // interrupted run, or a copy of the finished one (kept intact until this
     // run completes). Without one, a new run file starts at the checkpoint.
-    const std::string source = beside_checkpoint(opt.resume, ckpt.run_path), finished = beside_checkpoint(opt.resume, ckpt.output_path);
+    const std::string source = beside_checkpoint(opt.resume, ckpt.run_path);
+    const std::string finished = beside_checkpoint(opt.resume, ckpt.output_path);
     const std::string found = fs::exists(source) ? source : fs::exists(finished) ? finished : "";
     if (found.empty()) {
       o.writer = std::make_unique<RunWriter>(o.partial, m, c.resolved_json, wopt);
@@ -209,7 +213,8 @@ RunOutputs open_outputs(const RunOptions& opt, const ResolvedRun& r, std::int64_
           << " s; the loads before it are in the run file that wrote the checkpoint\n";
     } else {
       require_run_file_matches(found, opt.resume, ckpt, c, s, m.dt);
-      if (fs::absolute(found) != fs::absolute(o.partial)) fs::copy_file(found, o.partial, fs::copy_options::overwrite_existing);
+      if (fs::absolute(found) != fs::absolute(o.partial))
+        fs::copy_file(found, o.partial, fs::copy_options::overwrite_existing);
       o.writer = RunWriter::reopen(o.partial, m, ckpt.run_frames, ckpt.run_samples, wopt);
     }
     log << "icesim: resuming at t = " << fmt(s.time) << " s (step " << s.step << ") from '" << opt.resume << "'\n";
@@ -307,8 +312,8 @@ bool run_loop(const RunOptions& opt, const ResolvedRun& r, std::int64_t end_step
 // The last checkpoint and the run file's status; a complete run's file gets
 // its final name and its ParaView sidecar, and the summary with the share
 // of each stage in the wall time.
-void finish_run(const RunOptions& opt, const ResolvedRun& r, bool interrupted, const State& s, const Workspace& w, RunOutputs& o,
-                RunResult& result, std::ostream& out, std::ostream& log) {
+void finish_run(const RunOptions& opt, const ResolvedRun& r, bool interrupted, const State& s, const Workspace& w,
+                RunOutputs& o, RunResult& result, std::ostream& out, std::ostream& log) {
   save_checkpoint(o, r.c, r.m.dt, s, result);
   o.writer->set_status(interrupted ? "interrupted" : "complete");
   o.writer->close();
@@ -318,7 +323,7 @@ void finish_run(const RunOptions& opt, const ResolvedRun& r, bool interrupted, c
     result.run_path = o.partial;
     log << "icesim: interrupted at t = " << fmt(s.time) << " s; run so far in '" << o.partial
         << "', continue with: icesim --resume " << o.checkpoint_path;
-    if (opt.until > 0) log << " --until " << fmt(opt.until);
+    if (opt.until > 0) log << " --until " << fmt(opt.until, 15);
     log << "\n";
     return;
   }

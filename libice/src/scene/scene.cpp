@@ -44,8 +44,8 @@ std::vector<std::string> scene_warnings(const Case& c, const Model& m) {
   if (m.structures.empty()) return warnings;
   const bool pushed = c.drive.enabled && c.drive.speed > 0.0;
   if (!pushed)
-    warnings.push_back(c.drive.enabled ? "drive.speed = 0: the sheet is not pushed, so the ice only reaches a structure by drifting"
-                                       : "drive.enabled = false: the sheet is not pushed, so the ice only reaches a structure by drifting");
+    warnings.push_back(std::string(c.drive.enabled ? "drive.speed = 0" : "drive.enabled = false") +
+                       ": the sheet is not pushed, so the ice only reaches a structure by drifting");
   // Plan extents across and along the drive direction (horizontal part).
   Vec3 along(c.drive.direction.x(), c.drive.direction.y(), 0.0);
   if (along.norm() < 1e-12) along = Vec3(-1, 0, 0);
@@ -84,11 +84,12 @@ std::vector<std::string> scene_warnings(const Case& c, const Model& m) {
     }
     if (inside > 0)
       warnings.push_back(std::to_string(inside) + " ice elements start inside structure '" + st.name +
-                         "' (their centroids are within it at t = 0): place it beside the sheet, or cut the sheet round it");
+                         "' (their centroids are within it at t = 0): place it beside the sheet, "
+                         "or cut the sheet round it");
     if (across_s.hi < sheet_across.lo || across_s.lo > sheet_across.hi)
       warnings.push_back("structure '" + st.name + "' is beside the path of the sheet (across the drive from " +
-                         fmt(across_s.lo, 4) + " to " + fmt(across_s.hi, 4) + " m, the sheet from " + fmt(sheet_across.lo, 4) +
-                         " to " + fmt(sheet_across.hi, 4) + " m): the ice will not reach it");
+                         fmt(across_s.lo, 4) + " to " + fmt(across_s.hi, 4) + " m, the sheet from " +
+                         fmt(sheet_across.lo, 4) + " to " + fmt(sheet_across.hi, 4) + " m): the ice will not reach it");
     else if (pushed && vertices > 0 && along_sum / static_cast<double>(vertices) < sheet_along.lo)
       warnings.push_back("structure '" + st.name + "' is behind the sheet: drive.direction pushes the ice away from it");
   }
@@ -103,8 +104,8 @@ void require_run_memory(double elements) {
   const double need = run_memory_estimate(elements), have = physical_memory_bytes();
   if (have > 0.0 && need > have)
     throw Error("a run of " + fmt(elements) + " elements needs about " + bytes_text(need) + " of memory (" +
-                bytes_text(run_memory_estimate(1) - run_memory_estimate(0)) + " per element), more than this machine's " +
-                bytes_text(have) + ": use fewer elements");
+                bytes_text(run_memory_estimate(1) - run_memory_estimate(0)) +
+                " per element), more than this machine's " + bytes_text(have) + ": use fewer elements");
 }
 }  // namespace
 
@@ -122,11 +123,15 @@ SheetMesh case_mesh(const Case& c) {
                                                    : ring_outline(c.mesh.inner_radius, c.mesh.radius);
   // (before meshing, which would take long for a run too large anyway)
   const double pi = 3.141592653589793;
+  const double r = c.mesh.radius, ri = c.mesh.inner_radius;
   const double area = c.mesh.shape == "rect"   ? c.mesh.width * c.mesh.length
-                      : c.mesh.shape == "disc" ? pi * c.mesh.radius * c.mesh.radius
-                                               : pi * (c.mesh.radius * c.mesh.radius - c.mesh.inner_radius * c.mesh.inner_radius);
+                      : c.mesh.shape == "disc" ? pi * r * r
+                                               : pi * (r * r - ri * ri);
   const double size = c.mesh.options.element_size;
-  require_run_memory(c.mesh.options.elements > 0 ? c.mesh.options.elements : size > 0 ? std::round(area / (size * size)) : 0.0);
+  const double elements = c.mesh.options.elements > 0 ? c.mesh.options.elements
+                          : size > 0                  ? std::round(area / (size * size))
+                                                      : 0.0;
+  require_run_memory(elements);
   return make_sheet_mesh(outline, c.mesh.options);
 }
 
