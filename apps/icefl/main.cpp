@@ -11,12 +11,13 @@
 
 namespace {
 
-void add_common(CLI::App& app, std::string& structure, double& width, std::string& plot, std::string& reference,
-                double& resample, double& lowpass, double& contact, ice::EventThresholds& th) {
+void add_common(CLI::App& app, std::string& structure, double& width, std::string& plot, std::string& title,
+                std::string& reference, double& resample, double& lowpass, double& contact, ice::EventThresholds& th) {
   app.add_option("--structure", structure, "Structure to analyse, by name (default: the run's first structure)");
   app.add_option("--width", width, "Structure width for line loads [m] (default: the run file's); needed for a CSV record (an fl.csv written by icefl) as input")
       ->check(CLI::PositiveNumber);
   app.add_option("--plot", plot, "Plot file, .png or .svg (needs gnuplot)");
+  app.add_option("--title", title, "Plot title (default: the run's case name and the structure)");
   app.add_option("--reference", reference,
                  "Reference curve to overlay, e.g. an experiment: CSV with columns L [m], F [N]");
   app.add_option("--resample", resample, "Resample on a fixed L grid with this step dL [m] (default: off)")
@@ -53,8 +54,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", job.output, "F-L record CSV: time_s, L_m, F_N, V_N, Fy_N");
   app.add_flag("--stats", job.stats, "Write <stem>.stats.json and print a summary");
   app.add_flag("--events", job.events, "Write the peak-load events to <stem>.events.csv and <stem>.events.json");
-  add_common(app, job.structure, job.width, job.plot, job.reference, job.resample, job.lowpass, job.contact_threshold,
-             job.thresholds);
+  add_common(app, job.structure, job.width, job.plot, job.title, job.reference, job.resample, job.lowpass,
+             job.contact_threshold, job.thresholds);
 
   ice::EnvelopeJob env;
   CLI::App* envelope = app.add_subcommand(
@@ -62,8 +63,8 @@ int main(int argc, char** argv) {
                   "of each run's max and mean F (<stem>.runs.csv)");
   envelope->add_option("runs", env.runs, "icesim run files")->required();
   envelope->add_option("-o,--output", env.output, "Envelope CSV: L_m, F_min_N, F_max_N, F_mean_N, runs")->required();
-  add_common(*envelope, env.structure, env.width, env.plot, env.reference, env.resample, env.lowpass, env.contact_threshold,
-             env.thresholds);
+  add_common(*envelope, env.structure, env.width, env.plot, env.title, env.reference, env.resample, env.lowpass,
+             env.contact_threshold, env.thresholds);
 
   app.set_version_flag("--version", std::string("icefl ") + ice::code_version() + ", commit " + ice::code_commit());
   try {

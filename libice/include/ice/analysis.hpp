@@ -31,6 +31,7 @@ inline constexpr const char* ride_up_dataset = "/loads/ride_up_height";
 
 struct FLRecord {
   std::string structure;                 // structure name
+  std::string source;                    // the run's case name, or a CSV record's file stem (plot titles)
   std::string run_status;                // the run file's status (complete, running, ...); "" if not from a file
   double width = 0.0;                    // structure width for line loads [m]
   std::vector<double> time;              // [s]
@@ -212,6 +213,7 @@ struct FLJob {
   double lowpass = 0.0;           // cutoff [Hz]; 0 = off
   double contact_threshold = 0.0; // [N]
   double width = 0.0;             // structure width [m] of a CSV record (run files hold theirs)
+  std::string title;              // plot title; "" = the run's case name and the structure
   EventThresholds thresholds;
 };
 // Output names from the CSV path: fl.csv -> fl.stats.json, fl.events.csv,
@@ -230,6 +232,7 @@ struct EnvelopeJob {
   double lowpass = 0.0;   // [Hz], applied to every run before the envelope
   double contact_threshold = 0.0;
   double width = 0.0;     // structure width [m] of CSV records
+  std::string title;      // plot title; "" = the number of runs and the structure
   EventThresholds thresholds;
 };
 std::string run_envelope_job(const EnvelopeJob& job);

@@ -107,7 +107,7 @@ std::string run_fl_job(const FLJob& job) {
   }
   if (!job.plot.empty()) {
     PlotOptions opt;
-    opt.title = job.run + " - structure '" + p.analysed.structure + "'";
+    opt.title = !job.title.empty() ? job.title : p.raw.source + ": F on '" + p.analysed.structure + "'";
     opt.reference = job.reference.empty() ? nullptr : &reference;
     opt.background = p.has_filtered ? &p.raw : nullptr;
     plot_fl(job.plot, p.analysed, events, opt);
@@ -206,7 +206,9 @@ std::string run_envelope_job(const EnvelopeJob& job) {
   std::vector<std::string> written = {job.output, stem + ".runs.csv"};
   if (!job.plot.empty()) {
     PlotOptions opt;
-    opt.title = "F-L envelope of " + std::to_string(records.size()) + " runs, structure '" + records[0].structure + "'";
+    opt.title = !job.title.empty() ? job.title
+                                   : "F-L envelope of " + std::to_string(records.size()) + " runs, structure '" +
+                                         records[0].structure + "'";
     opt.reference = job.reference.empty() ? nullptr : &reference;
     plot_envelope(job.plot, env, records[0].width, opt);
     written.push_back(job.plot);

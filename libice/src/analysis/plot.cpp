@@ -37,11 +37,11 @@ std::string terminal_for(const std::string& path) {
 
 struct ForceScale {
   double factor;            // divide newtons by this
-  std::string unit, line_unit;
+  std::string unit;
 };
 ForceScale scale_for(double max_abs) {
-  if (max_abs >= 1e3) return {1e3, "kN", "kN/m"};
-  return {1.0, "N", "N/m"};
+  if (max_abs >= 1e3) return {1e3, "kN"};
+  return {1.0, "N"};
 }
 
 std::string num(double v) {
@@ -78,11 +78,12 @@ void record_block(std::ostringstream& s, const std::string& name, const std::vec
   datablock(s, name, dx, dy, y_factor);
 }
 
+// The legend goes below the plot, where it covers no data.
 void axes(std::ostringstream& s, const ForceScale& fs, double width) {
   s << "set xlabel 'L, length of ice pushed [m]'\nset autoscale xfix\n";
   s << "set ylabel 'F, horizontal ice load [" << fs.unit << "]'\n";
-  s << "set grid lc rgb '#dddddd'\nset key top left box opaque\nset ytics nomirror\n";
-  if (width > 0.0) s << "set y2label 'F / w, line load [" << fs.line_unit << "]  (w = " << num(width) << " m)'\n";
+  s << "set grid lc rgb '#dddddd'\nset key outside below horizontal center\nset ytics nomirror\n";
+  if (width > 0.0) s << "set y2label 'F / w, line load [kN/m]  (w = " << num(width) << " m)'\n";
 }
 
 // Runs gnuplot on the script; the picture is written to `temporary`.
@@ -127,18 +128,21 @@ void run_gnuplot(const std::string& script, const std::string& target) {
     throw Error("gnuplot failed to plot '" + target + "': " + (first.empty() ? "no message" : first));
 }
 
-// The line-load axis (y2 = y / width) gets its own round ticks: plot once on
-// the null terminal to learn the y range, then set y2's range from it and
-// plot for real (gnuplot's linked axes would put y2 ticks at y's positions).
-void render(const std::string& path, const std::string& body, const std::string& plot, double width) {
+// The line-load axis (y2 = F / width in kN/m, as icefl's summary gives it)
+// gets its own round ticks: plot once on the null terminal to learn the y
+// range, then set y2's range from it and plot for real (gnuplot's linked
+// axes would put y2 ticks at y's positions). y_factor: newtons per y unit.
+void render(const std::string& path, const std::string& body, const std::string& plot, double width,
+            double y_factor) {
   const std::string terminal = terminal_for(path);
   AtomicPath out(path);
   std::ostringstream s;
   s << "set encoding utf8\n" << body;
   if (width > 0.0) {
     s << "set terminal unknown\n" << plot << "\n";
-    s << "set yrange [GPVAL_Y_MIN:GPVAL_Y_MAX]\nset y2range [GPVAL_Y_MIN/" << num(width) << ":GPVAL_Y_MAX/"
-      << num(width) << "]\nset y2tics\n";
+    const std::string to_line_load = "*" + num(y_factor / 1e3) + "/" + num(width);
+    s << "set yrange [GPVAL_Y_MIN:GPVAL_Y_MAX]\nset y2range [GPVAL_Y_MIN" << to_line_load << ":GPVAL_Y_MAX"
+      << to_line_load << "]\nset y2tics\n";
   }
   s << terminal << "\nset output " << quoted(out.temporary()) << "\n" << plot << "\nunset output\n";
   run_gnuplot(s.str(), path);
@@ -152,16 +156,24 @@ void render(const std::string& path, const std::string& body, const std::string&
 void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakEvent>& events,
              const PlotOptions& opt) {
   if (r.size() == 0) throw Error("nothing to plot: the record is empty");
-  double max_abs = 0.0;
-  for (double f : r.horizontal) max_abs = std::max(max_abs, std::abs(f));
+  // The scale follows the record analysed (and the reference), not the
+  // faint unfiltered one behind it, whose one-sample spikes would flatten
+  // the curve: those are clipped at the top, and the legend says so.
+  double max_abs = 0.0, lo = 0.0, hi = 0.0;
+  for (double f : r.horizontal) max_abs = std::max(max_abs, std::abs(f)), lo = std::min(lo, f), hi = std::max(hi, f);
   if (opt.reference)
-    for (double f : opt.reference->force) max_abs = std::max(max_abs, std::abs(f));
-  if (opt.background)
-    for (double f : opt.background->horizontal) max_abs = std::max(max_abs, std::abs(f));
+    for (double f : opt.reference->force) max_abs = std::max(max_abs, std::abs(f)), lo = std::min(lo, f), hi = std::max(hi, f);
   const ForceScale fs = scale_for(max_abs);
   std::ostringstream s;
   if (!opt.title.empty()) s << "set title " << quoted(opt.title) << " noenhanced\n";
   axes(s, fs, r.width);
+  bool clipped = false;
+  if (opt.background && opt.background->size() > 0 && hi > lo) {
+    const double margin = 0.08 * (hi - lo);
+    const double top = hi + margin, bottom = lo < 0.0 ? lo - margin : 0.0;
+    for (double f : opt.background->horizontal) clipped = clipped || f > top || f < bottom;
+    s << "set yrange [" << num(bottom / fs.factor) << ":" << num(top / fs.factor) << "]\n";
+  }
   record_block(s, "fl", r.pushed_length, r.horizontal, fs.factor);
   std::vector<double> pl, pf, el, ef;
   for (const PeakEvent& e : events) {
@@ -171,9 +183,12 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
   std::string plots;
   if (opt.background && opt.background->size() > 0) {
     record_block(s, "bg", opt.background->pushed_length, opt.background->horizontal, fs.factor);
-    plots += "$bg using 1:2 with lines lw 1 lc rgb '#bbbbbb' title 'unfiltered', ";
+    plots += std::string("$bg using 1:2 with lines lw 1 lc rgb '#bbbbbb' title ") +
+             (clipped ? "'unfiltered (clipped at the frame)'" : "'unfiltered'") + ", ";
   }
-  plots += "$fl using 1:2 with lines lw 1.2 lc rgb '#1f4e9c' title " + quoted("F, " + r.structure) + " noenhanced";
+  const bool over_raw = opt.background && opt.background->size() > 0;  // (drawn bold over the faint raw record)
+  plots += std::string("$fl using 1:2 with lines lw ") + (over_raw ? "2" : "1.2") + " lc rgb '#1f4e9c' title " +
+           quoted("F, " + r.structure) + " noenhanced";
   if (!events.empty()) {
     datablock(s, "peaks", pl, pf, fs.factor);
     datablock(s, "ends", el, ef, fs.factor);
@@ -185,7 +200,7 @@ void plot_fl(const std::string& path, const FLRecord& r, const std::vector<PeakE
     plots += ", $ref using 1:2 with lines lw 1.5 dt 2 lc rgb '#222222' title " + quoted(opt.reference->label) +
              " noenhanced";
   }
-  render(path, s.str(), "plot " + plots, r.width);
+  render(path, s.str(), "plot " + plots, r.width, fs.factor);
 }
 
 void plot_envelope(const std::string& path, const Envelope& env, double width, const PlotOptions& opt) {
@@ -226,7 +241,7 @@ void plot_envelope(const std::string& path, const Envelope& env, double width, c
     plots += ", $ref using 1:2 with lines lw 1.5 dt 2 lc rgb '#222222' title " + quoted(opt.reference->label) +
              " noenhanced";
   }
-  render(path, s.str(), "plot " + plots, width);
+  render(path, s.str(), "plot " + plots, width, fs.factor);
 }
 
 }  // namespace ice

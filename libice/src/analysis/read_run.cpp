@@ -1,7 +1,10 @@
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
@@ -74,6 +77,7 @@ FLRecord read_fl_csv(const std::string& path, const std::string& structure, doub
     if (!(r.time[i] > r.time[i - 1]))
       throw Error("'" + path + "' line " + std::to_string(i + 2) + ": time does not increase");
   r.run_status = "";  // a record, not a run: no status
+  r.source = std::filesystem::path(path).stem().string();
   return r;
 }
 
@@ -106,6 +110,11 @@ FLRecord read_fl_record(const std::string& run_path, const std::string& structur
     throw Error("'" + run_path + "': " + e.what());
   }
   r.run_status = run.status();
+  try {
+    r.source = nlohmann::json::parse(run.case_json()).value("name", std::string());
+  } catch (const std::exception&) {
+  }
+  if (r.source.empty()) r.source = std::filesystem::path(run_path).stem().string();
   // Per-sample structure fields of newer runs (older runs lack them).
   const h5::File f = h5::File::open_read(run_path);
   r.supported_weight = per_sample(f, supported_weight_dataset, r.size(), index);

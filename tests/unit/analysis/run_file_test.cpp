@@ -140,7 +140,13 @@ TEST_CASE("icefl job: CSV, statistics, events and plots", "[analysis][run]") {
   job.resample = 0.01;
   job.lowpass = 1.0;
   run_fl_job(job);
-  CHECK(slurp(dir / "fl.svg").find("<svg") != std::string::npos);
+  const std::string svg = slurp(dir / "fl.svg");
+  CHECK(svg.find("<svg") != std::string::npos);
+  // Title from the run (its case has no name: the file's stem) and the line
+  // load in kN/m whatever unit F is drawn in (N here).
+  CHECK(svg.find(">run: F on 'plane'<") != std::string::npos);
+  CHECK(svg.find("line load [kN/m]") != std::string::npos);
+  CHECK(svg.find("horizontal ice load [N]") != std::string::npos);
   CHECK(lines(dir / "fl.csv") == 1 + 82);  // L = 0 .. 0.815 m every 0.01 m
   CHECK(slurp(dir / "fl.csv").rfind("time_s,L_m,F_N,V_N,Fy_N,F_lowpass_N,V_lowpass_N,W_N,rideup_m\n", 0) == 0);
   CHECK(lines(dir / "fl.raw.csv") == 165);
