@@ -266,6 +266,66 @@ TEST_CASE("icesim: a stopped run resumes after its folder is moved, copied or re
   }
 }
 
+// A small tmpfs mounted for one test (as root, as here and in CI), unmounted
+// however the test ends; remount() changes its size in place.
+struct TinyDisk {
+  fs::path path;
+  explicit TinyDisk(const std::string& size) : path(fs::temp_directory_path() / ("icesim_tiny_disk_" + std::to_string(getpid()))) {
+    fs::create_directories(path);
+    REQUIRE(geteuid() == 0);  // mounting a tmpfs needs root (the test suite runs as root here and in CI)
+    REQUIRE(std::system(("mount -t tmpfs -o size=" + size + " tmpfs " + path.string()).c_str()) == 0);
+  }
+  void remount(const std::string& size) const {
+    REQUIRE(std::system(("mount -o remount,size=" + size + " " + path.string()).c_str()) == 0);
+  }
+  ~TinyDisk() {
+    (void)std::system(("umount " + path.string() + " 2>/dev/null").c_str());
+    fs::remove_all(path);
+  }
+  std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+TEST_CASE("icesim: a full disk fails with the file and the cause, keeps what was flushed, and resumes once there is room",
+          "[regression][icesim]") {
+  // As a user meets it: the icesim tool (a failed HDF5 close leaves the file
+  // open in the library until the process ends, so not run_case in this
+  // process).
+  Dir d("icesim_regression_disk_");
+  std::ostringstream sink;
+  const std::string sets = " --set output.checkpoint_interval=1e-9 --set output.flush_interval=1e-9 --threads 1";
+  (void)options(d, "unused.h5", 0.3, sink);  // writes case.json
+  REQUIRE(test::run_tool("icesim", d / "case.json" + " -o " + d / "straight.h5" + " --until 0.3 -q" + sets).status == 0);
+
+  // The same run on a disk too small for it (it needs about 650 kB), at two
+  // sizes: the run file's flush or the checkpoint's is the write that fails.
+  const std::string size = GENERATE(std::string("300k"), std::string("450k"));
+  CAPTURE(size);
+  TinyDisk disk(size);
+  const test::CommandResult full = test::run_tool("icesim", d / "case.json" + " -o " + disk / "run.h5" + " --until 0.3 -q" + sets);
+  INFO(full.output);
+  CHECK(full.status == 1);
+  CHECK(test::count_lines(full.output) == 1);
+  CHECK_THAT(full.output, Catch::Contains("No space left on device") && Catch::Contains(disk.path.string()) &&
+                              Catch::Contains("icesim --resume " + disk / "run.ckpt.h5"));
+  // What was flushed is readable and marked failed; the checkpoint is whole,
+  // and no half-written one is left.
+  {
+    const RunReader partial(disk / "run.h5.partial");
+    CHECK(partial.status() == "failed");
+    CHECK(partial.sample_count() > 0);
+    CHECK(read_checkpoint_info(disk / "run.ckpt.h5").run_samples > 0);
+  }
+  for (const auto& e : fs::directory_iterator(disk.path))
+    CHECK(e.path().filename().string().find(".ckpt.h5.partial") == std::string::npos);
+
+  // Room again: the run continues from its last checkpoint to the straight run's bytes.
+  disk.remount("16m");
+  const test::CommandResult resumed = test::run_tool("icesim", "--resume " + disk / "run.ckpt.h5" + " --until 0.3 -q --threads 1");
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  require_same_datasets(d / "straight.h5", disk / "run.h5", run_sets);
+}
+
 TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression][icesim]") {
   Dir d("icesim_regression_progress_");
   std::ostringstream sink;

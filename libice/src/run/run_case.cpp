@@ -304,6 +304,19 @@ bool run_loop(const RunOptions& opt, const ResolvedRun& r, std::int64_t end_step
     }
     throw NumericalError(std::string(e.what()) + " at t = " + fmt(s.time) + " s (step " + std::to_string(s.step) +
                          "); the run so far is in '" + o.partial + "'");
+  } catch (const Error& e) {
+    // A write failed (a full disk): mark the run failed if the file still
+    // takes it; what was flushed before stays readable. The last checkpoint
+    // written (atomically: never half a checkpoint) continues the run.
+    try {
+      o.writer->set_status("failed");
+      o.writer->close();
+    } catch (...) {
+    }
+    std::string hint = "; what was flushed before is readable in '" + o.partial + "'";
+    if (!result.checkpoint_path.empty())
+      hint += "; once there is room, continue from the last checkpoint: icesim --resume " + result.checkpoint_path;
+    throw Error(std::string(e.what()) + " at t = " + fmt(s.time) + " s" + hint);
   }
   progress.finish(s.time, s.pushed_length, s.broken_beams, s.step - first_step);
   return interrupted;

@@ -1,5 +1,7 @@
 #include "ice/util/h5.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -8,14 +10,31 @@ namespace ice::h5 {
 namespace {
 
 // HDF5 prints an error stack to stderr by default; we turn failures into
-// one-line ice::Error messages instead.
+// one-line ice::Error messages instead. And HDF5 must not close files
+// itself at exit: a file whose close failed (a full disk) stays in its
+// table, and closing it again at exit crashes inside the library. Every
+// file here is closed by its Handle; what a failed close leaves ends with
+// the process.
 struct SilenceHdf5 {
-  SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  SilenceHdf5() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const SilenceHdf5 silence_hdf5;
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw Error(what);
+}
+// The same for a call that writes to the disk, with the system's cause
+// (no space left on the device, ...) when the call set one.
+template <class Call>
+void check_write(Call call, const std::string& what) {
+  errno = 0;
+  const herr_t status = call();
+  if (status >= 0) return;
+  const int cause = errno;
+  throw Error(cause != 0 ? what + ": " + std::strerror(cause) : what);
 }
 hid_t check_id(hid_t id, const std::string& what) {
   if (id < 0) throw Error(what);
@@ -95,7 +114,9 @@ File File::open_write(const std::string& path) {
   return f;
 }
 
-void File::flush() { check(H5Fflush(id(), H5F_SCOPE_GLOBAL), "cannot flush '" + path_ + "'"); }
+void File::flush() {
+  check_write([&] { return H5Fflush(id(), H5F_SCOPE_GLOBAL); }, "cannot flush '" + path_ + "'");
+}
 
 bool File::exists(const std::string& path) const {
   // Check every prefix: H5Lexists fails on a missing intermediate group.
@@ -217,7 +238,7 @@ std::string File::attribute(const std::string& object, const std::string& name) 
 
 template <class T>
 Appender<T>::Appender(File& f, const std::string& path, std::vector<hsize_t> row, hsize_t chunk_rows, int deflate)
-    : row_(std::move(row)) {
+    : name_("dataset '" + path + "' in '" + f.path() + "'"), row_(std::move(row)) {
   f.create_group(parent_of(path));
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows};
   for (hsize_t r : row_) {
@@ -242,11 +263,12 @@ void Appender<T>::append(const T* data, hsize_t rows) {
     start.push_back(0);
     count.push_back(r);
   }
-  check(H5Dset_extent(ds_.id(), dims.data()), "cannot extend dataset");
+  check_write([&] { return H5Dset_extent(ds_.id(), dims.data()); }, "cannot extend " + name_);
   Handle file_space(H5Dget_space(ds_.id()));
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
-  check(H5Dwrite(ds_.id(), native_type<T>(), mem_space.id(), file_space.id(), H5P_DEFAULT, data), "cannot append to dataset");
+  check_write([&] { return H5Dwrite(ds_.id(), native_type<T>(), mem_space.id(), file_space.id(), H5P_DEFAULT, data); },
+              "cannot append to " + name_);
   rows_ += rows;
 }
 
@@ -263,6 +285,7 @@ Appender<T> Appender<T>::open(File& f, const std::string& path) {
   if (maxdims[0] != H5S_UNLIMITED) throw Error("dataset '" + path + "' in '" + f.path() + "' is not growable");
   a.rows_ = dims[0];
   a.row_.assign(dims.begin() + 1, dims.end());
+  a.name_ = "dataset '" + path + "' in '" + f.path() + "'";
   return a;
 }
 
@@ -270,7 +293,7 @@ template <class T>
 void Appender<T>::resize(hsize_t rows) {
   std::vector<hsize_t> dims{rows};
   for (hsize_t r : row_) dims.push_back(r);
-  check(H5Dset_extent(ds_.id(), dims.data()), "cannot resize dataset");
+  check_write([&] { return H5Dset_extent(ds_.id(), dims.data()); }, "cannot resize " + name_);
   rows_ = rows;
 }
 

@@ -75,6 +75,7 @@ class Appender {
 
  private:
   Handle ds_;
+  std::string name_;  // "dataset '/x' in 'file.h5'", for messages
   std::vector<hsize_t> row_;
   hsize_t rows_ = 0;
 };
