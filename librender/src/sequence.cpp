@@ -235,12 +235,13 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
   SequenceReport rep;
   fs::path dir = single ? fs::path(opt.single_path).parent_path() : fs::path(opt.out_dir);
   if (dir.empty()) dir = ".";
+  // (the frames are read first, so a damaged run leaves no empty folder)
+  ResolvedSequence r = resolve_sequence(scene, source, spec, frames);
   if (!single && !fs::is_directory(dir)) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw Error("cannot create output folder '" + dir.string() + "': " + ec.message());
   }
-  ResolvedSequence r = resolve_sequence(scene, source, spec, frames);
   rep.range = r.range;
   rep.box = r.box;
   std::vector<std::string> files;

@@ -38,6 +38,21 @@ TEST_CASE("icerender -o: FILE.png in any case is one image, other formats are re
   const CommandResult early = run_tool("icerender", d / "missing.h5" + " -o " + d / "fig.jpg");
   CHECK(early.output.find("writes PNG images") != std::string::npos);
 
+  // A damaged run (its last three quarters overwritten) is one error line and no folder.
+  fs::copy_file(d.path / "run.h5", d.path / "damaged.h5");
+  {
+    std::fstream f(d / "damaged.h5", std::ios::in | std::ios::out | std::ios::binary);
+    const auto size = fs::file_size(d.path / "damaged.h5");
+    f.seekp(static_cast<std::streamoff>(size / 4));
+    const std::string zeros(static_cast<std::size_t>(size - size / 4), '\0');
+    f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  }
+  const CommandResult damaged = run_tool("icerender", d / "damaged.h5" + " -o " + d / "damaged_frames" + " -q");
+  INFO(damaged.output);
+  CHECK(damaged.status == 1);
+  CHECK(count_lines(damaged.output) == 1);
+  CHECK_FALSE(fs::exists(d.path / "damaged_frames"));
+
   const CommandResult seq = run_tool("icerender", d / "run.h5" + " -o " + d / "frames" + " -q");
   INFO(seq.output);
   CHECK(seq.status == 0);
