@@ -73,14 +73,22 @@ fi
 echo "ensemble: $RUN stretch $K: ${CMD[*]}"
 START=$(date -u +%Y-%m-%dT%H:%M:%SZ)
 T0=$(date +%s)
+# SIGINT at the time limit: icesim finishes its step and checkpoints. Ctrl-C
+# or SIGTERM to this script does the same, and the stretch is still saved
+# below: icesim runs in the background, the signal is passed on to it, and
+# the script waits for it to finish.
+LIMIT=()
+[ "$MINUTES" -gt 0 ] && LIMIT=(timeout --preserve-status --signal=INT --kill-after=600 "${MINUTES}m")
 set +e
-if [ "$MINUTES" -gt 0 ]; then
-  # SIGINT at the time limit: icesim finishes its step and checkpoints.
-  timeout --preserve-status --signal=INT --kill-after=600 "${MINUTES}m" "${CMD[@]}" 2> "$S/log.txt"
-else
-  "${CMD[@]}" 2> "$S/log.txt"
-fi
-RC=$?
+"${LIMIT[@]}" "${CMD[@]}" 2> "$S/log.txt" &
+PID=$!
+trap 'kill -INT "$PID" 2>/dev/null' INT TERM
+while :; do
+  wait "$PID"
+  RC=$?
+  kill -0 "$PID" 2>/dev/null || break  # (wait returns early when a signal arrives)
+done
+trap - INT TERM
 set -e
 WALL=$(( $(date +%s) - T0 ))
 END=$(date -u +%Y-%m-%dT%H:%M:%SZ)
