@@ -96,6 +96,36 @@ TEST_CASE("make validation: runs in stretches kept in RESULTS, the report from t
   CHECK(provenance.find("\"t_start_s\": 0.3") != std::string::npos);
 }
 
+TEST_CASE("ensemble.sh: a stretch stopped by SIGTERM checkpoints and is saved, and the next one continues it",
+          "[regression][validation]") {
+  TempDir dir("ice_validation_stop_");
+  const std::string env = "RESULTS=" + (dir.path / "results").string() + " WORK=" + (dir.path / "work").string() +
+                          " BIN=" + std::string(ICE_BINARY_DIR) + "/bin UNTIL=60";
+  const std::string script = std::string(ICE_SOURCE_DIR) + "/cases/saarinen2000/ensemble.sh";
+  const std::string partial = (dir.path / "work/e60-s1/stretch-0/run.h5.partial").string();
+  // Started in the background; stopped once its run file exists.
+  const CommandResult r = run_command("env " + env + " bash " + script + " e60-s1 0 1 > " + (dir.path / "out.txt").string() +
+                                      " 2>&1 & p=$!; for i in $(seq 600); do [ -f " + partial +
+                                      " ] && break; sleep 0.1; done; sleep 1; kill -TERM $p; wait $p");
+  INFO(r.output << read(dir.path / "out.txt"));
+  CHECK(r.status == 0);
+  const std::string provenance = read(dir.path / "results/e60-s1/provenance.json");
+  CHECK(provenance.find("\"status\": \"interrupted\"") != std::string::npos);
+  CHECK(fs::exists(dir.path / "results/e60-s1/run.ckpt.h5"));
+  const std::string stopped_at = last_time(dir.path / "results/e60-s1/record.csv");
+  CHECK(std::stod(stopped_at) > 0.0);
+  CHECK(std::stod(stopped_at) < 60.0);
+  // The next stretch continues from the checkpoint, to 1 s more.
+  const double until = std::stod(stopped_at) + 1.0;
+  const CommandResult next = run_command("env RESULTS=" + (dir.path / "results").string() + " WORK=" +
+                                         (dir.path / "work").string() + " BIN=" + ICE_BINARY_DIR + "/bin UNTIL=" +
+                                         std::to_string(until) + " bash " + script + " e60-s1 0 1");
+  INFO(next.output);
+  REQUIRE(next.status == 0);
+  CHECK(next.output.find("e60-s1 stretch 1") != std::string::npos);
+  CHECK(std::stod(last_time(dir.path / "results/e60-s1/record.csv")) == Approx(until).margin(0.011));
+}
+
 TEST_CASE("make validation-report reproduces the committed fixture's report byte for byte, but the date line",
           "[regression][validation]") {
   TempDir dir("ice_validation_report_");
