@@ -22,7 +22,8 @@
 # "Discussion",
 # says why), SEEDS (1 2 3), RUNS (default: every size and seed), UNTIL
 # (simulated end [s]; empty: the case's 330 s), MINUTES (wall-time limit of
-# a stretch; 0: none), THREADS (0: all cores), CASE.
+# a stretch; 0: none), THREADS (0: all cores), CASE, DISCUSSION (the
+# report's hand-written last section; empty: none).
 
 HERE    := $(dir $(lastword $(MAKEFILE_LIST)))
 RESULTS ?= $(HERE)results
@@ -37,6 +38,7 @@ UNTIL   ?=
 MINUTES ?= 0
 THREADS ?= 0
 DOCS    ?=
+DISCUSSION ?= $(HERE)discussion.md
 
 .PHONY: all runs report $(RUNS)
 
@@ -53,7 +55,7 @@ $(RUNS):
 
 # The figures are copied into docs/ without icefl's CSV and JSON outputs.
 report:
-	@python3 $(HERE)report.py $(RESULTS) $(OUT) $(BIN) $(HERE)discussion.md
+	@python3 $(HERE)report.py $(RESULTS) $(OUT) $(BIN) $(DISCUSSION)
 	@if [ -n "$(DOCS)" ]; then \
 	  rm -rf docs/validation && cp -r $(OUT)/validation docs/validation && \
 	  find docs/validation -type f ! -name '*.png' -delete && \

@@ -130,8 +130,9 @@ TEST_CASE("make validation-report reproduces the committed fixture's report byte
           "[regression][validation]") {
   TempDir dir("ice_validation_report_");
   const fs::path fixture = fs::path(ICE_SOURCE_DIR) / "tests/data/validation";
+  // (without the hand-written discussion, which changes with the ensemble)
   const CommandResult r = run_make("report RESULTS=" + (fixture / "results").string() + " OUT=" + dir.path.string() +
-                                   " BIN=" + std::string(ICE_BINARY_DIR) + "/bin");
+                                   " BIN=" + std::string(ICE_BINARY_DIR) + "/bin DISCUSSION=");
   INFO(r.output);
   REQUIRE(r.status == 0);
   const std::string made = read(dir.path / "validation.md"), expected = read(fixture / "validation.md");
