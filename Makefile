@@ -1,7 +1,7 @@
 # Thin wrapper around CMake: the README's two commands.
 #   make demo   install what is missing, build, run the demo case into out/demo/
 #   make test   install what is missing, build, run every test through ctest
-# Other targets: deps, build, bench, asan-test, validation, validation-report, layers, clean.
+# Other targets: deps, build, bench, asan-test, validation, validation-report, validation-event, layers, clean.
 
 MAKEFLAGS += --no-print-directory
 
@@ -15,7 +15,7 @@ DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev li
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
   libbenchmark-dev gnuplot-nox ffmpeg python3
 
-.PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
+.PHONY: all deps configure build demo test bench asan-test validation validation-report validation-event layers clean
 
 all: build
 
@@ -58,6 +58,9 @@ validation: build
 
 validation-report: build
 	@$(MAKE) -f cases/saarinen2000/Makefile report BIN=$(BIN)
+
+validation-event: build
+	@$(MAKE) -f cases/saarinen2000/Makefile event BIN=$(BIN)
 
 # The include graph runs one way (docs/architecture.md).
 layers:

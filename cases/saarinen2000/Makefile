@@ -8,6 +8,9 @@
 #                                           one stretch of one run: 150 minutes, then its state is saved
 #   make validation RESULTS=out/quick UNTIL=20
 #                                           the first 20 s of each run, apart from the committed ones
+#   make validation-event RUN=e1422-s1      the run's largest peak event as four pictures (the paper's
+#                                           Figure 4) into RESULTS/RUN/event/, from the frames of its
+#                                           stretches' run files in WORK (this machine only): event.py
 #
 # Each run is RESULTS/e<elements>-s<seed>/: record.csv (the F-L record so far),
 # run.ckpt.h5 (its checkpoint while unfinished) and provenance.json. A run is
@@ -40,7 +43,7 @@ THREADS ?= 0
 DOCS    ?=
 DISCUSSION ?= $(HERE)discussion.md
 
-.PHONY: all runs report $(RUNS)
+.PHONY: all runs report event $(RUNS)
 
 # The runs, then the report from what they left (also when some are unfinished).
 all:
@@ -60,3 +63,7 @@ report:
 	  rm -rf docs/validation && cp -r $(OUT)/validation docs/validation && \
 	  find docs/validation -type f ! -name '*.png' -delete && \
 	  cp $(OUT)/validation.md docs/validation.md && echo "validation-report: copied into docs/"; fi
+
+event:
+	@[ -n "$(RUN)" ] || { echo "validation-event: say which run: RUN=e<elements>-s<seed>" >&2; exit 1; }
+	@python3 $(HERE)event.py $(RESULTS) $(RUN) $(WORK) $(BIN)

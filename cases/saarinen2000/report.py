@@ -16,6 +16,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 from datetime import datetime, timezone
@@ -85,8 +86,14 @@ def analyse(results, out, bin_dir):
         icefl(bin_dir, record, "--width", str(w), "--structure", "plane", "-o", os.path.join(o, "fl_raw.csv"), "--stats")
         st = load_json(os.path.join(o, "fl.stats.json"))
         raw = load_json(os.path.join(o, "fl_raw.stats.json"))
+        event = None
+        if os.path.exists(os.path.join(d, "event", "event.json")):  # event.py's pictures
+            event = load_json(os.path.join(d, "event", "event.json"))
+            os.makedirs(os.path.join(o, "event"), exist_ok=True)
+            for p in event["panels"]:
+                shutil.copy(os.path.join(d, "event", p["panel"]), os.path.join(o, "event", p["panel"]))
         rows.append({"name": name, "elements": elements, "seed": seed, "prov": prov, "case": case, "stats": st,
-                     "raw": raw, "records": record})
+                     "raw": raw, "records": record, "event": event})
     icefl(bin_dir, "envelope", *[r["records"] for r in rows], "--width", str(width), "--structure", "plane",
           "--lowpass", str(LOWPASS), "-o", os.path.join(out, "validation", "envelope.csv"),
           "--plot", os.path.join(out, "validation", "envelope.png"))
@@ -183,6 +190,25 @@ def report_markdown(rows, discussion):
     for r in rows:
         md.append("- %s: ![%s F-L](validation/%s/fl.png)" % (r["name"], r["name"], r["name"]))
     md.append("")
+    with_event = [r for r in rows if r["event"]]
+    if with_event:
+        # The largest of the rendered events (cases/saarinen2000/event.py).
+        r = max(with_event, key=lambda r: r["event"]["event"]["peak"]["F"])
+        e = r["event"]["event"]
+        md.append("### A peak event (the paper's Figure 4)")
+        md.append("")
+        md.append("%s, peak event %d: the filtered load peaks at %.2f kN/m at t = %.1f s (L = %.2f m); the "
+                  "largest event whose frames the run files kept (`cases/saarinen2000/event.py`). Ride-up (the "
+                  "event's start), the peak, the failure (the first frame after the peak with the filtered load "
+                  "below half the peak) and the drop (the event's end); colour: beam damage, with the F-L record "
+                  "and the moment's marker in the inset." % (
+                      r["name"], e["index"] + 1, e["peak"]["F"] / r["case"]["structures"][0]["width"] / 1000.0,
+                      e["peak"]["time"], e["peak"]["L"]))
+        md.append("")
+        for p in r["event"]["panels"]:
+            md.append("- %s, t = %.1f s: ![%s](validation/%s/event/%s)" % (
+                p["moment"], p["time_s"], p["moment"], r["name"], p["panel"]))
+        md.append("")
     if discussion:
         md.append("## Discussion")
         md.append("")
