@@ -10,10 +10,12 @@ PRESET  ?= release
 JOBS    ?= $(shell nproc)
 BIN      = $(BUILD)/bin
 
-# Debian packages the build and the tools need (CMake find modules/configs).
+# Debian packages the build and the tools need (CMake find modules/configs);
+# python3-paraview gives pvbatch, with which the tests open the .xdmf files
+# in ParaView's own readers (no display needed).
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
-  libbenchmark-dev gnuplot-nox ffmpeg python3
+  libbenchmark-dev gnuplot-nox ffmpeg python3 python3-paraview
 
 .PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
 
