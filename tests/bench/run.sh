@@ -11,6 +11,9 @@ PIN=(); command -v taskset >/dev/null && PIN=(taskset -c 0)
 for b in "$DIR"/*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
+  # These take a checkpoint (not Google Benchmark programs): run them by
+  # hand as their headers say.
+  case "$name" in bench_halo|bench_real_case) continue ;; esac
   echo "== $name"
   "${PIN[@]}" "$b" --benchmark_out="$OUT/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done
