@@ -1,5 +1,5 @@
 # What ParaView's own XDMF readers see in a file, for paraview_read_test.cpp:
-#   pvbatch --no-mpi paraview_read.py READER FILE.xdmf
+#   pvbatch --no-mpi --disable-registry paraview_read.py READER FILE.xdmf
 # READER is XDMFReader (ParaView's "XDMF Reader") or Xdmf3ReaderS. Reads
 # every time step and prints one line, "paraview_read: " and a JSON object:
 # the time values and, per step, each block's name, cell and point counts,

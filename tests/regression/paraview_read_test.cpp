@@ -4,6 +4,7 @@
 // tests/regression/paraview_read.py. Every time step, block, cell and point
 // count and array name must match the HDF5 files, the points must move with
 // the frames, and the reader must print nothing else: no error, no warning.
+// (The Xdmf3 reader cannot read run.xdmf's frames; it must still open it.)
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -42,14 +43,14 @@ std::string quoted(const std::string& path) {
 }
 
 // What the reader saw (paraview_read.py's JSON); fails the test on any other
-// output of pvbatch, or when pvbatch is missing.
-json paraview_read(const std::string& reader, const std::string& xdmf) {
+// output of pvbatch (unless quiet is false), or when pvbatch is missing.
+json paraview_read(const std::string& reader, const std::string& xdmf, bool quiet = true) {
   const test::CommandResult which = test::run_command("command -v pvbatch");
   INFO("pvbatch not found: install python3-paraview (Debian; `make deps` installs it)");
   REQUIRE(which.status == 0);
   const std::string script = std::string(ICE_SOURCE_DIR) + "/tests/regression/paraview_read.py";
   const test::CommandResult r =
-      test::run_command("pvbatch --no-mpi " + quoted(script) + " " + reader + " " + quoted(xdmf));
+      test::run_command("pvbatch --no-mpi --disable-registry " + quoted(script) + " " + reader + " " + quoted(xdmf));
   INFO(r.output);
   REQUIRE(r.status == 0);
   const std::string tag = "paraview_read: ";
@@ -60,7 +61,7 @@ json paraview_read(const std::string& reader, const std::string& xdmf) {
   // Nothing but the report line: no error or warning text from the reader.
   std::string rest = r.output;
   rest.erase(at, end + 1 - at);
-  CHECK(rest == "");
+  if (quiet) CHECK(rest == "");
   return json::parse(r.output.substr(at + tag.size(), end - at - tag.size()));
 }
 
@@ -88,15 +89,20 @@ std::array<double, 3> frame_point(const std::vector<float>& data, std::size_t ro
   return {data[i], data[i + 1], data[i + 2]};
 }
 
-}  // namespace
-
-TEST_CASE("paraview: the XDMF Reader reads every frame of run.xdmf without a message", "[regression][paraview]") {
-  test::TempDir d("paraview_run_");
+// The small case's run file in d.
+void run_small_case(const test::TempDir& d) {
   std::ofstream(d / "case.json") << small_case;
   const test::CommandResult sim =
       test::run_tool("icesim", quoted(d / "case.json") + " -o " + quoted(d / "run.h5") + " --threads 1 -q");
   INFO(sim.output);
   REQUIRE(sim.status == 0);
+}
+
+}  // namespace
+
+TEST_CASE("paraview: the XDMF Reader reads every frame of run.xdmf without a message", "[regression][paraview]") {
+  test::TempDir d("paraview_run_");
+  run_small_case(d);
 
   RunReader run(d / "run.h5");
   const int F = run.frame_count(), n = run.body_count(), nb = static_cast<int>(run.beams().size());
@@ -141,6 +147,22 @@ TEST_CASE("paraview: the XDMF Reader reads every frame of run.xdmf without a mes
   }
   // The sheet moved: the frames differ.
   CHECK(frame_point(vertices, nv, 0, 0) != frame_point(vertices, nv, F - 1, 0));
+}
+
+// The Xdmf3 readers follow no XML reference and read no HyperSlab (the
+// header of libice/src/io/xdmf.cpp): they show run.xdmf without its points
+// and per-frame fields and say so, but must open it, not abort ParaView.
+TEST_CASE("paraview: the Xdmf3 reader opens run.xdmf without aborting", "[regression][paraview]") {
+  test::TempDir d("paraview_run3_");
+  run_small_case(d);
+  RunReader run(d / "run.h5");
+  const json seen = paraview_read("Xdmf3ReaderS", d / "run.xdmf", false);
+  CHECK(seen.at("times").get<std::vector<double>>() == run.frame_times());
+  REQUIRE(seen.at("steps").size() == static_cast<std::size_t>(run.frame_count()));
+  const json& last = seen.at("steps").back();
+  REQUIRE(last.at("blocks").size() == 3);
+  CHECK(block(last, 0, "bodies").at("cells") == h5::File::open_read(d / "run.h5").shape("/model/triangles")[0]);
+  CHECK(block(last, 1, "beams").at("cells") == run.beams().size());
 }
 
 namespace {

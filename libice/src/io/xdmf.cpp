@@ -12,8 +12,8 @@
 // readers, which follow no such reference, parse it instead of aborting
 // (they read no HyperSlab either: open run.xdmf with the XDMF Reader).
 #include <filesystem>
-#include <iomanip>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "ice/run_file.hpp"
@@ -85,7 +85,8 @@ void write_run_xdmf(const std::string& run_path, std::string xdmf_path) {
                  slab(file, "/frames/vertex_position", k, F, snv + " 3", "0 0", "1 1", snv + " 3", 3, "Float", 4))
         << "\n";
     if (n > 0)
-      o << named(centroids_of(k), slab(file, "/frames/position", k, F, sn + " 3", "0 0", "1 1", sn + " 3", 3, "Float", 4))
+      o << named(centroids_of(k),
+                 slab(file, "/frames/position", k, F, sn + " 3", "0 0", "1 1", sn + " 3", 3, "Float", 4))
         << "\n";
   }
   o << "<Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -110,18 +111,18 @@ void write_run_xdmf(const std::string& run_path, std::string xdmf_path) {
         << "</Grid>\n";
     }
     if (n > 0) {
-      const std::string centroids = geometry_of(centroids_of(k), sn + " 3");
+      const std::string centroid_geometry = geometry_of(centroids_of(k), sn + " 3");
       if (nb > 0)
         o << "<Grid Name=\"beams\" GridType=\"Uniform\">\n"
           << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << nb << "\">"
           << item(file, "/model/beams", snb + " 2", "Int", 4) << "</Topology>\n"
-          << centroids << "\n"
+          << centroid_geometry << "\n"
           << "<Attribute Name=\"damage\" Center=\"Cell\" AttributeType=\"Scalar\">"
           << slab(file, "/frames/beam_damage", k, F, snb, "0", "1", snb, 2, "Float", 4) << "</Attribute>\n"
           << "</Grid>\n";
       o << "<Grid Name=\"centroids\" GridType=\"Uniform\">\n"
         << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-        << centroids << "\n"
+        << centroid_geometry << "\n"
         << "<Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\">"
         << slab(file, "/frames/velocity", k, F, sn + " 3", "0 0", "1 1", sn + " 3", 3, "Float", 4)
         << "</Attribute>\n"
