@@ -369,7 +369,10 @@ TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression]
   CHECK(percent == 100);
 }
 
-TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and checkpoints", "[regression][icesim]") {
+TEST_CASE("icesim: SIGINT (or SIGUSR1, a scheduler's warning) finishes the step, marks the run interrupted and checkpoints",
+          "[regression][icesim]") {
+  const int sig = GENERATE(SIGINT, SIGUSR1);
+  CAPTURE(sig);
   Dir d("icesim_regression_sigint_");
   std::ostringstream sink;
   RunOptions o = options(d, "run.h5", 1000.0, sink);  // would run for hours
@@ -386,7 +389,7 @@ TEST_CASE("icesim: SIGINT finishes the step, marks the run interrupted and check
   // Wait until the run is stepping (its run file exists), then interrupt.
   for (int k = 0; k < 600 && !fs::exists(d / "run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, SIGINT);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
   REQUIRE(WIFEXITED(status));

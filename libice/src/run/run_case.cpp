@@ -34,22 +34,22 @@ namespace {
 std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int sig) { stop_signal.store(sig); }
 
-// Installs SIGINT/SIGTERM handlers for the lifetime of the run loop; the
-// loop finishes its step, flushes, marks the run interrupted and writes a
-// checkpoint.
+// Installs SIGINT/SIGTERM/SIGUSR1 handlers for the lifetime of the run loop;
+// the loop finishes its step, flushes, marks the run interrupted and writes a
+// checkpoint. SIGUSR1 is the warning a batch scheduler sends before a time
+// limit (Slurm's --signal=USR1@<seconds>), which would otherwise kill icesim.
 struct SignalGuard {
-  struct sigaction old_int {}, old_term {};
+  static constexpr int signals[] = {SIGINT, SIGTERM, SIGUSR1};
+  struct sigaction old[3] {};
   SignalGuard() {
     stop_signal.store(0);
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    for (int k = 0; k < 3; ++k) sigaction(signals[k], &sa, &old[k]);
   }
   ~SignalGuard() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
+    for (int k = 0; k < 3; ++k) sigaction(signals[k], &old[k], nullptr);
   }
 };
 
