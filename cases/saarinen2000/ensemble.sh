@@ -3,8 +3,13 @@
 # the run outlives the machine (docs/validation.md; docs/user-guide.md, "Validation"):
 #
 #   ensemble.sh RUN [MINUTES] [THREADS]      e.g. ensemble.sh e1422-s1 150 1
+#   ensemble.sh RUN MINUTES THREADS CASE [ICESIM OPTION...]
+#                                            e.g. ensemble.sh h60 0 1 case.json --set ice.thickness=0.06
 #
-# RUN is e<elements>-s<seed>. The run's committed state is in
+# RUN is e<elements>-s<seed> (the validation case, CASE, with that mesh), or
+# any name (letters, digits, . _ -) when the case file and icesim's options
+# for the run (--set, --mesh, --force; not -o, --threads, --until or
+# --resume, which this script sets) follow. The run's committed state is in
 # $RESULTS/RUN/: record.csv (the F-L record so far, every load sample, icefl's
 # columns), run.ckpt.h5 (the latest checkpoint while the run is unfinished)
 # and provenance.json (the case, and every stretch: commit, times, steps,
@@ -22,9 +27,10 @@
 set -euo pipefail
 
 HERE=$(cd "$(dirname "$0")" && pwd)
-RUN=${1:?usage: ensemble.sh RUN [MINUTES] [THREADS]   (RUN: e<elements>-s<seed>, e.g. e1422-s1)}
+RUN=${1:?usage: ensemble.sh RUN [MINUTES] [THREADS] [CASE [ICESIM OPTION...]]   (RUN: e<elements>-s<seed>, e.g. e1422-s1)}
 MINUTES=${2:-0}
 THREADS=${3:-0}
+ARGS=("${@:4}")  # the run's case and options, if given
 BIN=${BIN:-build/release/bin}
 RESULTS=${RESULTS:-$HERE/results}
 WORK=${WORK:-out/ensemble}
@@ -32,9 +38,13 @@ CASE=${CASE:-$HERE/case.json}
 UNTIL=${UNTIL:-}
 
 fail() { echo "ensemble: $RUN: $*" >&2; exit 1; }
-[[ $RUN =~ ^e([0-9]+)-s([0-9]+)$ ]] || fail "the run's name must be e<elements>-s<seed>, e.g. e1422-s1"
-ELEMENTS=${BASH_REMATCH[1]}
-SEED=${BASH_REMATCH[2]}
+if [ ${#ARGS[@]} -gt 0 ]; then
+  [[ $RUN =~ ^[A-Za-z0-9][A-Za-z0-9._-]*$ ]] || fail "the run's name may have only letters, digits, '.', '_' and '-'"
+  [ -f "${ARGS[0]}" ] || fail "no case file '${ARGS[0]}'"
+else
+  [[ $RUN =~ ^e([0-9]+)-s([0-9]+)$ ]] || fail "the run's name must be e<elements>-s<seed>, e.g. e1422-s1 (or give its case file)"
+  ARGS=("$CASE" --set mesh.elements="${BASH_REMATCH[1]}" --set mesh.seed="${BASH_REMATCH[2]}")
+fi
 [[ $MINUTES =~ ^[0-9]+$ ]] || fail "MINUTES must be a whole number of minutes (0: to the end), not '$MINUTES'"
 [[ $THREADS =~ ^[0-9]+$ ]] || fail "THREADS must be a whole number (0: all cores), not '$THREADS'"
 [ -x "$BIN/icesim" ] && [ -x "$BIN/icefl" ] || fail "no icesim/icefl in '$BIN' (make build)"
@@ -64,8 +74,7 @@ if [ -f "$R/run.ckpt.h5" ]; then
   CMD=("$BIN/icesim" --resume "$S/run.ckpt.h5" --threads "$THREADS" "${UNTIL_OPT[@]}")
 else
   [ "$K" = 0 ] || fail "provenance.json lists $K stretches but there is no run.ckpt.h5 to continue from"
-  CMD=("$BIN/icesim" "$CASE" -o "$S/run.h5" --set mesh.elements="$ELEMENTS" --set mesh.seed="$SEED"
-       --threads "$THREADS" "${UNTIL_OPT[@]}")
+  CMD=("$BIN/icesim" "${ARGS[@]}" -o "$S/run.h5" --threads "$THREADS" "${UNTIL_OPT[@]}")
 fi
 # The resolved case and time step, for provenance.json.
 "${CMD[@]}" --check > "$S/check.txt" || fail "icesim --check failed"
@@ -88,7 +97,9 @@ while :; do
   RC=$?
   kill -0 "$PID" 2>/dev/null || break  # (wait returns early when a signal arrives)
 done
-trap - INT TERM
+# A signal from here on (say a second one) must not stop the saving below
+# halfway: it is ignored.
+trap '' INT TERM
 set -e
 WALL=$(( $(date +%s) - T0 ))
 END=$(date -u +%Y-%m-%dT%H:%M:%SZ)
@@ -102,5 +113,5 @@ esac
 # This stretch's samples, then the whole record and the state, each written
 # beside its final name and renamed, so $R never holds half of a stretch.
 "$BIN/icefl" "$RUNFILE" -o "$S/fl.csv" > /dev/null
-python3 "$HERE/provenance.py" append "$R" "$S" "$RUN" "$ELEMENTS" "$SEED" "$STATUS" "$START" "$END" "$WALL" "$THREADS" "$COMMIT"
+python3 "$HERE/provenance.py" append "$R" "$S" "$RUN" "$STATUS" "$START" "$END" "$WALL" "$THREADS" "$COMMIT" "${ARGS[@]}"
 echo "ensemble: $RUN stretch $K ended ($STATUS) after ${WALL} s wall time, at t = $(tail -n 1 "$R/record.csv" | cut -d, -f1) s"

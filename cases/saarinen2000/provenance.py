@@ -4,12 +4,13 @@
   provenance.py count PROVENANCE.json      stretches recorded so far (0 if none)
   provenance.py reached PROVENANCE.json [UNTIL]
                                            "yes" if the run has reached UNTIL [s] (default: the case's end)
-  provenance.py append R S RUN ELEMENTS SEED STATUS START END WALL THREADS COMMIT
+  provenance.py append R S RUN STATUS START END WALL THREADS COMMIT CASE [ICESIM OPTION...]
 
 append adds stretch folder S to run folder R: S/fl.csv (icefl's record of the
 stretch's run file) is appended to R/record.csv, S/run.ckpt.h5 replaces
 R/run.ckpt.h5 (removed when the run is complete), and the stretch is added to
-R/provenance.json. Each file is written beside its final name and renamed.
+R/provenance.json, with the run's case file (relative to the repository when
+in it) and --set options. Each file is written beside its final name and renamed.
 Standard library only.
 """
 import json
@@ -90,14 +91,30 @@ def read_record(path):
     return lines[0], lines[1:]
 
 
-def append(R, S, run, elements, seed, status, start, end, wall, threads, commit):
+def case_file(path):
+    repository = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    relative = os.path.relpath(os.path.abspath(path), repository)
+    return path if relative.startswith("..") else relative
+
+
+def sets(options):
+    """The values of --set KEY=VALUE and --set=KEY=VALUE in icesim's options."""
+    found = []
+    for k, o in enumerate(options):
+        if o == "--set" and k + 1 < len(options):
+            found.append(options[k + 1])
+        elif o.startswith("--set="):
+            found.append(o[len("--set="):])
+    return found
+
+
+def append(R, S, run, status, start, end, wall, threads, commit, case_path, *options):
     prov_path = os.path.join(R, "provenance.json")
     prov = read_provenance(prov_path)
     case = resolved_case(os.path.join(S, "check.txt"))
     if prov is None:
-        prov = {"format": "ice-fdem-ensemble-run", "run": run, "elements": int(elements), "seed": int(seed),
-                "case_file": "cases/saarinen2000/case.json",
-                "sets": ["mesh.elements=" + elements, "mesh.seed=" + seed],
+        prov = {"format": "ice-fdem-ensemble-run", "run": run, "elements": case["mesh"]["elements"],
+                "seed": case["mesh"]["seed"], "case_file": case_file(case_path), "sets": sets(list(options)),
                 "dt_s": case["time"]["dt"], "resolved_case": case, "status": "running", "stretches": []}
     elif prov["resolved_case"] != case:
         fail("the stretch's resolved case differs from provenance.json's: not the same run")
@@ -152,7 +169,7 @@ if __name__ == "__main__":
         count(sys.argv[2])
     elif len(sys.argv) in (3, 4) and sys.argv[1] == "reached":
         reached(sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "")
-    elif len(sys.argv) == 13 and sys.argv[1] == "append":
+    elif len(sys.argv) >= 12 and sys.argv[1] == "append":
         append(*sys.argv[2:])
     else:
-        fail("usage: provenance.py count PROVENANCE.json | reached PROVENANCE.json [UNTIL] | append R S RUN ELEMENTS SEED STATUS START END WALL THREADS COMMIT")
+        fail("usage: provenance.py count PROVENANCE.json | reached PROVENANCE.json [UNTIL] | append R S RUN STATUS START END WALL THREADS COMMIT CASE [ICESIM OPTION...]")

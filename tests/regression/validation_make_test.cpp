@@ -149,3 +149,35 @@ TEST_CASE("make validation: a missing tool fails, and nothing is written", "[reg
   CHECK_FALSE(fs::exists(dir.path / "out/validation.md"));
   CHECK_FALSE(fs::exists(dir.path / "results/e60-s1/record.csv"));
 }
+
+TEST_CASE("ensemble.sh: a run named freely, given by its case file and options, is the same run as icesim's",
+          "[regression][validation]") {
+  TempDir dir("ice_validation_named_");
+  const std::string bin = std::string(ICE_BINARY_DIR) + "/bin";
+  const std::string env = "cd " + std::string(ICE_SOURCE_DIR) + " && env RESULTS=" + (dir.path / "results").string() +
+                          " WORK=" + (dir.path / "work").string() + " BIN=" + bin + " UNTIL=0.2 bash cases/saarinen2000/ensemble.sh ";
+  const std::string sets = " --set mesh.elements=60 --set ice.thickness=0.05";
+  const std::string options = " cases/saarinen2000/case.json" + sets;
+  const CommandResult r = run_command(env + "thick-50mm 0 1" + options);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const CommandResult straight = run_command(bin + "/icesim " + ICE_SOURCE_DIR + "/cases/saarinen2000/case.json" + sets + " -o " +
+                                             (dir.path / "straight.h5").string() + " --until 0.2 --threads 1 -q");
+  REQUIRE(straight.status == 0);
+  REQUIRE(run_command(bin + "/icefl " + (dir.path / "straight.h5").string() + " -o " + (dir.path / "straight.csv").string()).status == 0);
+  CHECK(read(dir.path / "results/thick-50mm/record.csv") == read(dir.path / "straight.csv"));
+  const std::string provenance = read(dir.path / "results/thick-50mm/provenance.json");
+  CHECK(provenance.find("\"run\": \"thick-50mm\"") != std::string::npos);
+  CHECK(provenance.find("\"case_file\": \"cases/saarinen2000/case.json\"") != std::string::npos);
+  CHECK(provenance.find("\"sets\": [\n    \"mesh.elements=60\",\n    \"ice.thickness=0.05\"\n  ]") != std::string::npos);
+  CHECK(provenance.find("\"elements\": 60,") != std::string::npos);
+
+  // Bad input: one line naming what is wrong, and nothing written.
+  const CommandResult bad_name = run_command(env + "'bad name' 0 1" + options);
+  CHECK(bad_name.status != 0);
+  CHECK(bad_name.output == "ensemble: bad name: the run's name may have only letters, digits, '.', '_' and '-'\n");
+  const CommandResult no_case = run_command(env + "other 0 1 no_such_case.json");
+  CHECK(no_case.status != 0);
+  CHECK(no_case.output == "ensemble: other: no case file 'no_such_case.json'\n");
+  CHECK_FALSE(fs::exists(dir.path / "results/other"));
+}
