@@ -8,6 +8,9 @@
 #                                           one stretch of one run: 150 minutes, then its state is saved
 #   make validation RESULTS=out/quick UNTIL=20
 #                                           the first 20 s of each run, apart from the committed ones
+#   make validation SCHEDULER=slurm [DRY_RUN=1]
+#                                           on a Slurm cluster: an array job, one task per run,
+#                                           and the report after it (cases/slurm/submit.sh)
 #
 # Each run is RESULTS/e<elements>-s<seed>/: record.csv (the F-L record so far),
 # run.ckpt.h5 (its checkpoint while unfinished) and provenance.json. A run is
@@ -23,7 +26,10 @@
 # says why), SEEDS (1 2 3), RUNS (default: every size and seed), UNTIL
 # (simulated end [s]; empty: the case's 330 s), MINUTES (wall-time limit of
 # a stretch; 0: none), THREADS (0: all cores), CASE, DISCUSSION (the
-# report's hand-written last section; empty: none).
+# report's hand-written last section; empty: none), SCHEDULER (empty: run
+# here; slurm: submit; then THREADS is the CPUs per task, default 1, and
+# submit.sh's variables apply: TIME, WARNING, SBATCH, SETUP, LOGS), DRY_RUN
+# (with SCHEDULER=slurm: print the job scripts, submit nothing).
 
 HERE    := $(dir $(lastword $(MAKEFILE_LIST)))
 RESULTS ?= $(HERE)results
@@ -39,13 +45,27 @@ MINUTES ?= 0
 THREADS ?= 0
 DOCS    ?=
 DISCUSSION ?= $(HERE)discussion.md
+SCHEDULER ?=
+DRY_RUN ?=
 
 .PHONY: all runs report $(RUNS)
 
 # The runs, then the report from what they left (also when some are unfinished).
+# On Slurm the report is a job that waits for the runs' array job.
+ifeq ($(SCHEDULER),)
 all:
 	@$(MAKE) -f $(HERE)Makefile runs
 	@$(MAKE) -f $(HERE)Makefile report
+else ifeq ($(SCHEDULER),slurm)
+all:
+	@printf '%s\n' $(RUNS) | JOB=validation CPUS=$(if $(filter-out 0,$(THREADS)),$(THREADS),1) \
+	  BIN=$(BIN) RESULTS=$(RESULTS) WORK=$(WORK) CASE=$(CASE) UNTIL=$(UNTIL) \
+	  REPORT="make -f $(abspath $(HERE)Makefile) report BIN=$(abspath $(BIN)) RESULTS=$(abspath $(RESULTS)) OUT=$(abspath $(OUT)) DISCUSSION=$(if $(DISCUSSION),$(abspath $(DISCUSSION))) DOCS=$(DOCS)" \
+	  bash $(HERE)../slurm/submit.sh $(if $(DRY_RUN),--dry-run) -
+else
+all:
+	@echo "validation: SCHEDULER must be empty (run here) or slurm, not '$(SCHEDULER)'" >&2; exit 1
+endif
 
 runs: $(RUNS)
 
