@@ -10,10 +10,11 @@ PRESET  ?= release
 JOBS    ?= $(shell nproc)
 BIN      = $(BUILD)/bin
 
-# Debian packages the build and the tools need (CMake find modules/configs).
+# Debian packages the build and the tools need (CMake find modules/configs);
+# slurm-wlm and munge for the test that runs an ensemble on a private Slurm.
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
-  libbenchmark-dev gnuplot-nox ffmpeg python3
+  libbenchmark-dev gnuplot-nox ffmpeg python3 slurm-wlm munge
 
 .PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
 
@@ -53,6 +54,8 @@ bench: build
 # committed runs, in seconds (DOCS=1 also copies it to docs/validation.md).
 # cases/saarinen2000/Makefile lists the variables, e.g.
 #   make validation RUNS=e1422-s1 MINUTES=150 THREADS=1
+#   make validation SCHEDULER=slurm [DRY_RUN=1]   on a Slurm cluster (docs/user-guide.md,
+#                                                  "Running on a cluster")
 validation: build
 	@$(MAKE) -f cases/saarinen2000/Makefile BIN=$(BIN)
 

@@ -50,6 +50,16 @@ endforeach()
 ice_test_dir(${CMAKE_CURRENT_SOURCE_DIR}/verification test_verification ice)
 ice_test_dir(${CMAKE_CURRENT_SOURCE_DIR}/regression test_regression ice icerender_lib)
 
+# The ensemble on a real Slurm: the script starts its own munged, slurmctld
+# and slurmd, and fails (never skips) where they cannot run. Its two runs
+# take two cores.
+math(EXPR ice_slurm_wait "${ice_test_timeout} / 2")
+add_test(NAME "slurm: make validation SCHEDULER=slurm, an array of two runs, one requeued mid-run, the report after them"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/slurm_array_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin
+          ${ice_slurm_wait})
+set_tests_properties("slurm: make validation SCHEDULER=slurm, an array of two runs, one requeued mid-run, the report after them"
+  PROPERTIES TIMEOUT ${ice_test_timeout} PROCESSORS 2 ENVIRONMENT "${ice_test_environment}")
+
 if(ICE_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
