@@ -369,6 +369,18 @@ TEST_CASE("icesim: a resumed run's progress counts the whole run", "[regression]
   CHECK(percent == 100);
 }
 
+// Whether process pid has a handler for SIGUSR1 (SigCgt in /proc/<pid>/status):
+// run_case installs its stop handlers together, and Catch has none for it.
+namespace {
+bool catches_sigusr1(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGUSR1 - 1)) & 1;
+  return false;
+}
+}  // namespace
+
 TEST_CASE("icesim: SIGINT (or SIGUSR1, a scheduler's warning) finishes the step, marks the run interrupted and checkpoints",
           "[regression][icesim]") {
   const int sig = GENERATE(SIGINT, SIGUSR1);
@@ -386,8 +398,11 @@ TEST_CASE("icesim: SIGINT (or SIGUSR1, a scheduler's warning) finishes the step,
       _exit(2);
     }
   }
-  // Wait until the run is stepping (its run file exists), then interrupt.
-  for (int k = 0; k < 600 && !fs::exists(d / "run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Wait until the run is stepping (its stop handlers are installed, after
+  // its run file is written), then interrupt. A signal before that would end
+  // the child (Catch's handler, or none), which is not what is tested here.
+  for (int k = 0; k < 600 && !catches_sigusr1(pid); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(fs::exists(d / "run.h5.partial"));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, sig);
   int status = 0;

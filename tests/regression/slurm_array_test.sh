@@ -12,8 +12,9 @@
 #
 #   slurm_array_test.sh SOURCE_DIR BIN_DIR [WAIT]
 #
-# WAIT [s] bounds each wait for the jobs (default 150; longer for the
-# sanitizer builds, whose runs are slower).
+# WAIT [s] bounds the wait for the jobs (default 150; longer for the
+# sanitizer builds, whose runs are slower), and a third of it the wait for
+# the first run to start.
 set -euo pipefail
 
 SRC=$(cd "${1:?usage: slurm_array_test.sh SOURCE_DIR BIN_DIR}" && pwd)
@@ -66,6 +67,7 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
+trap 'exit 143' INT TERM  # (then cleanup runs too)
 
 # waitfor SECONDS WHAT COMMAND...: until COMMAND succeeds, or fail.
 waitfor() {
@@ -159,8 +161,19 @@ done
 
 # Task 1 is warned once its run is stepping: as at a time limit, it must
 # checkpoint, save its stretch, requeue and continue.
-waitfor $LIMIT "task 1's run did not start" test -f "$WORK/e60-s1/stretch-0/run.h5.partial"
-sleep 0.3  # (icesim takes signals once its run file is open)
+# (icesim takes the signal once it steps: then it has a SIGUSR1 handler,
+# SigCgt bit 10 in /proc/<pid>/status; before, a background icesim ignores it.)
+task1_stepping() {
+  local p mask
+  for p in /proc/[0-9]*; do
+    tr '\0' ' ' < "$p/cmdline" 2>/dev/null | grep -q -- "-o $WORK/e60-s1/stretch-0/run.h5 " || continue
+    mask=$(sed -n 's/^SigCgt:[[:space:]]*//p' "$p/status" 2>/dev/null)
+    [ -n "$mask" ] && (( (0x$mask >> 9) & 1 )) && return 0
+  done
+  return 1
+}
+waitfor $((LIMIT / 3)) "task 1's run did not start" task1_stepping
+sleep 0.3
 scancel --signal=USR1 --batch "${ARRAY}_1" || fail "scancel --signal=USR1 --batch ${ARRAY}_1"
 step "task 1 warned (SIGUSR1) mid-run"
 queue_empty() { [ -z "$(squeue -h)" ]; }
