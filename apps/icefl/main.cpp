@@ -16,7 +16,7 @@ void add_common(CLI::App& app, std::string& structure, double& width, std::strin
   app.add_option("--structure", structure, "Structure to analyse, by name (default: the run's first structure)");
   app.add_option("--width", width, "Structure width for line loads [m] (default: the run file's); needed for a CSV record (an fl.csv written by icefl) as input")
       ->check(CLI::PositiveNumber);
-  app.add_option("--plot", plot, "Plot file, .png or .svg (needs gnuplot)");
+  app.add_option("--plot", plot, "Plot file, .png, .svg or .pdf (160 x 90 mm, 8 pt text, for print; needs gnuplot)");
   app.add_option("--title", title, "Plot title (default: the run's case name and the structure)");
   app.add_option("--reference", reference,
                  "Reference curve to overlay, e.g. an experiment: CSV with columns L [m], F [N]");

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "ice/run_file.hpp"
@@ -85,6 +86,15 @@ TEST_CASE("icefl: help, a run's outputs, an ensemble envelope", "[regression][ic
   CHECK(first == "0,10,40,25,2");  // L = 0: F = 10 N and 40 N
   CHECK(fs::file_size(d / "env.runs.csv") > 0);
   CHECK(fs::file_size(d / "env.svg") > 0);
+
+  // .pdf: a vector PDF (pdfcairo) of 160 x 90 mm, i.e. 453 x 255 pt.
+  const Result p = icefl(d / "a.h5" + " -o " + d / "fl2.csv" + " --plot " + d / "fl.pdf");
+  CAPTURE(p.output);
+  REQUIRE(p.status == 0);
+  std::ifstream pdf_file(d / "fl.pdf", std::ios::binary);
+  const std::string pdf((std::istreambuf_iterator<char>(pdf_file)), std::istreambuf_iterator<char>());
+  CHECK(pdf.rfind("%PDF-", 0) == 0);
+  CHECK(pdf.find("/MediaBox [ 0 0 453 255 ]") != std::string::npos);
 }
 
 TEST_CASE("icefl: bad input is one error line, a non-zero exit and no output", "[regression][icefl]") {
@@ -108,7 +118,7 @@ TEST_CASE("icefl: bad input is one error line, a non-zero exit and no output", "
   expect_one_error_line(icefl(d / "cut.h5" + out), 1, "cut.h5");
   expect_one_error_line(icefl(d / "good.h5" + out + " --structure cone"), 1, "no structure 'cone'");
   expect_one_error_line(icefl(d / "good.h5" + " -o " + d / "no/such/folder/fl.csv"), 1, "does not exist");
-  expect_one_error_line(icefl(d / "good.h5" + out + " --plot " + d / "fl.gif"), 1, ".png or .svg");
+  expect_one_error_line(icefl(d / "good.h5" + out + " --plot " + d / "fl.gif"), 1, ".png, .svg or .pdf");
   expect_one_error_line(icefl(d / "good.h5" + out + " --resample -1"), 2, "--resample");
   expect_one_error_line(icefl(d / "good.h5" + out + " --no-such-option"), 2, "--no-such-option");
   expect_one_error_line(icefl(d / "good.h5"), 1, "no output file");

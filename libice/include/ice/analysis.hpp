@@ -189,7 +189,8 @@ void write_stats_json(const std::string& path, const FLRecord& record, const FLS
 void write_envelope_csv(const std::string& path, const Envelope& envelope);
 
 // Plots through gnuplot (a subprocess running a generated script). The
-// format follows the file name: .png (pngcairo) or .svg. Throws ice::Error if
+// format follows the file name: .png (pngcairo), .svg, or .pdf (pdfcairo,
+// 160 x 90 mm with 8 pt text, for print). Throws ice::Error if
 // gnuplot is missing or fails.
 struct PlotOptions {
   std::string title;

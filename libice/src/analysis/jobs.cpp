@@ -34,8 +34,9 @@ void check_outputs(const std::string& output, const std::string& plot) {
   { AtomicPath probe(output); }
   if (!plot.empty()) {
     AtomicPath probe(plot);
-    if (!ends_with(plot, ".png") && !ends_with(plot, ".svg") && !ends_with(plot, ".PNG") && !ends_with(plot, ".SVG"))
-      throw Error("plot file '" + plot + "' must end in .png or .svg");
+    bool known = false;
+    for (const char* e : {".png", ".svg", ".pdf", ".PNG", ".SVG", ".PDF"}) known |= ends_with(plot, e);
+    if (!known) throw Error("plot file '" + plot + "' must end in .png, .svg or .pdf");
   }
 }
 

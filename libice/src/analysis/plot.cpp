@@ -32,7 +32,9 @@ std::string quoted(const std::string& s) {
 std::string terminal_for(const std::string& path) {
   if (ends_with(path, ".png")) return "set terminal pngcairo size 900,500 enhanced font 'Sans,11'";
   if (ends_with(path, ".svg")) return "set terminal svg size 900,500 dynamic enhanced font 'Sans,11'";
-  throw Error("plot file '" + path + "' must end in .png or .svg");
+  // Print: 160 x 90 mm (a page-wide figure) with 8 pt text, vector throughout.
+  if (ends_with(path, ".pdf")) return "set terminal pdfcairo size 16cm,9cm enhanced font 'Sans,8'";
+  throw Error("plot file '" + path + "' must end in .png, .svg or .pdf");
 }
 
 struct ForceScale {

@@ -263,7 +263,7 @@ TEST_CASE("icefl: foreign, empty and truncated files are one clear error and lea
   CHECK_THROWS_WITH(run_fl_job(job), Catch::Contains("ref.csv' line 3"));
   job.reference.clear();
   job.plot = dir / "fl.jpg";
-  CHECK_THROWS_WITH(run_fl_job(job), Catch::Contains("must end in .png or .svg"));
+  CHECK_THROWS_WITH(run_fl_job(job), Catch::Contains("must end in .png, .svg or .pdf"));
   CHECK(dir.files() == 6);  // the five inputs and ref.csv: still nothing written
 }
 
