@@ -13,7 +13,7 @@ BIN      = $(BUILD)/bin
 # Debian packages the build and the tools need (CMake find modules/configs).
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
-  libbenchmark-dev gnuplot-nox ffmpeg python3
+  libbenchmark-dev gnuplot-nox ffmpeg python3 libfreetype-dev fonts-dejavu-core
 
 .PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
 

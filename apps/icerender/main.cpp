@@ -33,13 +33,14 @@ int run(int argc, char** argv) {
       "Examples:\n"
       "  icerender run.h5 -o last.png --camera iso --color damage          # the last frame\n"
       "  icerender run.h5 -o frames/ --from 10 --to 40 --every 0.5 --inset  # a sequence with the F-L inset\n"
-      "  icerender run.h5 -o events/ --events events.json --camera edge --video events.mp4\n"
-      "Units: times in s, lengths in m, speeds in m/s.",
+      "  icerender run.h5 -o events/ --events events.json --video events.mp4  # interaction camera\n"
+      "  icerender run.h5 -o fig.png --time 20 --size 120x80mm --dpi 300 --font-size 8  # a print figure\n"
+      "Units: times in s, lengths in m, speeds in m/s; print sizes in mm, cm or in, text in pt.",
       "icerender"};
   app.set_help_flag("-h,--help", "show this help and exit");
-  std::string run_path, out, spec_path, camera, colour, damage, events_path, video;
+  std::string run_path, out, spec_path, camera, colour, damage, events_path, video, size;
   std::vector<double> eye, target, up, range;
-  std::optional<double> fov, from, to, time;
+  std::optional<double> fov, from, to, time, dpi, font_pt;
   double every = 0.0, before = 2.0, after = 2.0, fps = 10.0;
   std::optional<int> width, height, frame_index, samples;
   bool last = false, inset = false, no_labels = false, no_edges = false, no_bar = false, force = false, quiet = false;
@@ -47,7 +48,10 @@ int run(int argc, char** argv) {
   app.add_option("run", run_path, "icesim run file (run.h5)")->required();
   app.add_option("-o,--output", out, "output folder for a sequence, or FILE.png for one image")->required();
   app.add_option("--spec", spec_path, "render spec JSON (keys: docs/user-guide.md); options below override it");
-  app.add_option("--camera", camera, "camera preset: side, iso (default), top, edge (follows the ice edge at the structure)");
+  app.add_option("--camera", camera,
+                 "camera preset: iso (default; the whole scene), side, top, edge (follows the ice edge at the\n"
+                 "structure), interaction (the structure and the ice and rubble at it, following the rubble;\n"
+                 "the default with --events)");
   app.add_option("--eye", eye, "custom camera eye x,y,z [m] (with --target)")->delimiter(',')->expected(3);
   app.add_option("--target", target, "custom camera target x,y,z [m]")->delimiter(',')->expected(3);
   app.add_option("--up", up, "custom camera up x,y,z (default 0,0,1)")->delimiter(',')->expected(3);
@@ -58,6 +62,10 @@ int run(int argc, char** argv) {
       ->delimiter(',')->expected(2);
   app.add_option("--width", width, "image width [px] (default 1280)");
   app.add_option("--height", height, "image height [px] (default 720)");
+  app.add_option("--size", size, "print size instead of --width/--height: WxHmm, WxHcm or WxHin (e.g. 120x80mm), at --dpi");
+  app.add_option("--dpi", dpi, "output resolution [dots per inch] (default 96): sizes the text, lines and --size, and is\n"
+                               "recorded in the PNG (e.g. 300 for print)");
+  app.add_option("--font-size", font_pt, "text size [pt] at --dpi (default 9)");
   app.add_option("--samples", samples, "multisampling 1 or 4; 0 = auto (default: 4 up to 10 000 bodies, else 1)");
   app.add_option("--from", from, "sequence start time [s] (default: first frame)");
   app.add_option("--to", to, "sequence end time [s] (default: last frame)");
@@ -106,6 +114,14 @@ int run(int argc, char** argv) {
   if (!range.empty()) spec.range = Range{range[0], range[1]};
   if (width) spec.width = *width;
   if (height) spec.height = *height;
+  if (dpi) spec.dpi = *dpi;
+  if (font_pt) spec.font_pt = *font_pt;
+  if (!size.empty()) {
+    if (width || height) throw Error("give either --size or --width/--height");
+    const PixelSize px = print_size_pixels(size, spec.dpi);
+    spec.width = px.width;
+    spec.height = px.height;
+  }
   if (samples) spec.samples = *samples;
   if (inset) spec.inset = true;
   if (no_labels) spec.labels = false;

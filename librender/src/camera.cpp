@@ -46,7 +46,8 @@ CameraPreset parse_preset(const std::string& n) {
   if (n == "iso") return CameraPreset::iso;
   if (n == "top") return CameraPreset::top;
   if (n == "edge") return CameraPreset::edge;
-  throw Error("unknown camera '" + n + "' (use side, iso, top or edge, or eye/target/up in a spec)");
+  if (n == "interaction") return CameraPreset::interaction;
+  throw Error("unknown camera '" + n + "' (use iso, side, top, edge or interaction, or eye/target/up in a spec)");
 }
 
 std::string preset_name(CameraPreset p) {
@@ -55,6 +56,7 @@ std::string preset_name(CameraPreset p) {
     case CameraPreset::iso: return "iso";
     case CameraPreset::top: return "top";
     case CameraPreset::edge: return "edge";
+    case CameraPreset::interaction: return "interaction";
   }
   return "?";
 }
@@ -114,7 +116,8 @@ Camera preset_camera(CameraPreset preset, const Box& box, double aspect) {
     case CameraPreset::side: return fit_camera(box, view_direction(0.0, 8.0), Vec3::UnitZ(), aspect);
     case CameraPreset::top: return fit_camera(box, -Vec3::UnitZ(), Vec3::UnitY(), aspect);
     case CameraPreset::iso:
-    case CameraPreset::edge: break;
+    case CameraPreset::edge:
+    case CameraPreset::interaction: break;
   }
   return fit_camera(box, view_direction(35.0, 30.0), Vec3::UnitZ(), aspect);
 }
@@ -156,7 +159,63 @@ Box edge_box(const SceneModel& scene, const RunFrame& frame, double ahead) {
 Camera edge_camera(const SceneModel& scene, const RunFrame& frame, double aspect) {
   Box b = edge_box(scene, frame);
   if (b.empty()) b = scene_box(scene, frame);
-  return fit_camera(b, view_direction(35.0, 25.0), Vec3::UnitZ(), aspect);
+  return edge_camera(b, aspect);
+}
+
+Camera edge_camera(const Box& edge, double aspect) {
+  return fit_camera(edge, view_direction(35.0, 25.0), Vec3::UnitZ(), aspect);
+}
+
+Box interaction_box(const SceneModel& scene, const RunFrame& frame, double reach) {
+  const Box structure = scene_box(scene, frame, {BodyRole::structure});
+  if (structure.empty()) return scene_box(scene, frame);
+  // The intact sheet's level: the median centroid z of the main fragment.
+  const auto ids = fragment_ids(scene, frame.beam_damage);
+  const int main = main_fragment(ids);
+  std::vector<double> levels;
+  for (int i = 0; i < scene.body_count(); ++i)
+    if (ids[i] >= 0 && ids[i] == main) levels.push_back(frame.position[i].z());
+  double sheet_z = scene.water_z;
+  if (!levels.empty()) {
+    std::nth_element(levels.begin(), levels.begin() + levels.size() / 2, levels.end());
+    sheet_z = levels[levels.size() / 2];
+  }
+  const double cos_tilt = std::cos(15.0 * deg);
+  Box zone = structure;
+  for (int i = 0; i < scene.body_count(); ++i) {
+    if (scene.roles[i] != BodyRole::ice) continue;
+    const Vec3& c = frame.position[i];
+    const double dx = std::max({structure.lo.x() - c.x(), 0.0, c.x() - structure.hi.x()});
+    const double dy = std::max({structure.lo.y() - c.y(), 0.0, c.y() - structure.hi.y()});
+    const Mat3 R = frame.orientation[i].normalized().toRotationMatrix();
+    double z0 = 1e300, z1 = -1e300;  // thickness along the body's own z
+    for (const Vec3& v : scene.shapes[i].vertices) z0 = std::min(z0, v.z()), z1 = std::max(z1, v.z());
+    const bool near = std::hypot(dx, dy) <= reach;
+    const bool out_of_plane = std::abs(c.z() - sheet_z) > 0.5 * (z1 - z0) || std::abs(R(2, 2)) < cos_tilt;
+    if (!near && !out_of_plane) continue;
+    for (const Vec3& v : scene.shapes[i].vertices) zone.add(c + R * v);
+  }
+  return zone;
+}
+
+std::vector<Box> follow_boxes(const std::vector<Box>& boxes, const std::vector<double>& times, double speed) {
+  if (boxes.size() != times.size()) throw Error("follow_boxes: one time per box");
+  std::vector<Box> out(boxes.size());
+  for (size_t k = 0; k < boxes.size(); ++k)
+    for (size_t j = 0; j < boxes.size(); ++j) {
+      if (boxes[j].empty()) continue;
+      const double slack = speed * std::abs(times[k] - times[j]);
+      const Vec3 lo = boxes[j].lo + Vec3::Constant(slack), hi = boxes[j].hi - Vec3::Constant(slack);
+      // Only what is left of box j after shrinking by the slack widens box k.
+      Box& o = out[k];
+      if (o.empty()) { o.lo = lo; o.hi = hi; }
+      else { o.lo = o.lo.cwiseMin(lo); o.hi = o.hi.cwiseMax(hi); }
+    }
+  return out;
+}
+
+Camera interaction_camera(const Box& zone, double aspect) {
+  return fit_camera(zone, view_direction(30.0, 20.0), Vec3::UnitZ(), aspect, 30.0, 0.08);
 }
 
 void clip_planes(const Camera& c, const Box& box, double* near_plane, double* far_plane) {

@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -12,7 +13,7 @@
 
 namespace ice::render {
 
-void write_png(const std::string& path, const Image& img) {
+void write_png(const std::string& path, const Image& img, double dpi) {
   AtomicPath out(path);
   FILE* fp = std::fopen(out.temporary().c_str(), "wb");
   if (!fp) throw Error("cannot write '" + path + "'");
@@ -29,6 +30,10 @@ void write_png(const std::string& path, const Image& img) {
   png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 6);
+  if (dpi > 0) {
+    const auto per_metre = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
+    png_set_pHYs(png, info, per_metre, per_metre, PNG_RESOLUTION_METER);
+  }
   png_write_info(png, info);
   for (int y = 0; y < img.height; ++y) {
     const std::uint8_t* src = img.at(0, y);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "font.hpp"
+#include "icerender/text.hpp"
 
 namespace ice::render {
 
@@ -20,31 +20,26 @@ void blend(Image& img, int x, int y, Rgb c, float a) {
   }
 }
 
+// Tick and axis numbers; a true minus sign (U+2212) for negatives.
 std::string number(double v) {
   char buf[32];
-  if (v != 0 && (std::abs(v) < 1e-3 || std::abs(v) >= 1e5)) std::snprintf(buf, sizeof buf, "%.2e", v);
-  else std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
+  if (v != 0 && (std::abs(v) < 1e-3 || std::abs(v) >= 1e5)) std::snprintf(buf, sizeof buf, "%.2e", std::abs(v));
+  else std::snprintf(buf, sizeof buf, "%.3g", std::abs(v));
+  return (v < 0 && std::string(buf) != "0" ? "\u2212" : "") + std::string(buf);
 }
+
+int round_px(double v) { return static_cast<int>(std::lround(v)); }
 
 constexpr Rgb ink{0.08f, 0.08f, 0.10f};
 constexpr Rgb paper{1.0f, 1.0f, 1.0f};
 }  // namespace
 
-int text_width(const std::string& text, int scale) { return static_cast<int>(text.size()) * 6 * scale - scale; }
+int OverlayStyle::line() const { return std::max(1, round_px(px(0.75))); }
 
-int draw_text(Image& img, int x, int y, const std::string& text, int scale, Rgb colour) {
-  int cx = x;
-  for (unsigned char ch : text) {
-    int g = (ch >= 32 && ch <= 126) ? ch - 32 : '?' - 32;
-    for (int col = 0; col < 5; ++col)
-      for (int row = 0; row < 7; ++row)
-        if (font5x7[g][col] & (1 << row))
-          for (int dy = 0; dy < scale; ++dy)
-            for (int dx = 0; dx < scale; ++dx) blend(img, cx + col * scale + dx, y + row * scale + dy, colour, 1.0f);
-    cx += 6 * scale;
-  }
-  return cx - x - scale;
+int text_width(const std::string& text, const OverlayStyle& s) { return default_font().width(text, s.em()); }
+
+int draw_text(Image& img, int x, int y, const std::string& text, const OverlayStyle& s, Rgb colour) {
+  return default_font().draw(img, x, y, text, s.em(), colour);
 }
 
 void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgb colour, float alpha) {
@@ -65,89 +60,119 @@ void draw_line(Image& img, double x0, double y0, double x1, double y1, Rgb colou
 }
 
 namespace {
-int ui_scale(const Image& img) { return img.height >= 600 ? 2 : 1; }
-}  // namespace
-
-namespace {
-struct BarLayout {
-  int s, bar_h, margin, x0, x1, y0, y1;
+// The legend strip's contents, in pixels: a margin, the bar (or swatches)
+// and its text; the field label above the bar.
+struct LegendLayout {
+  int margin, bar_w, gap, tick_len, size;  // size: the strip's width (right) or height (bottom)
   std::string label, ticks[3];
-  Rect panel;
+  std::string rows[2];  // fragment legend
 };
-BarLayout bar_layout(const Image& img, ColourField field, Range range) {
-  BarLayout b;
-  b.s = ui_scale(img);
-  const int s = b.s, bar_w = 10 * s;
-  b.bar_h = std::max(40, img.height * 2 / 5);
-  b.margin = 12 * s;
-  b.x1 = img.width - b.margin;
-  b.x0 = b.x1 - bar_w;
-  b.y0 = b.margin + 14 * s;
-  b.y1 = b.y0 + b.bar_h;
-  b.label = field_label(field);
-  b.ticks[0] = number(range.hi);
-  b.ticks[1] = number(0.5 * (range.lo + range.hi));
-  b.ticks[2] = number(range.lo);
-  int tick_w = std::max({text_width(b.ticks[0], s), text_width(b.ticks[1], s), text_width(b.ticks[2], s)});
-  b.panel = {std::min(b.x0 - tick_w - 8 * s, b.x1 - text_width(b.label, s)) - 6 * s, b.margin - 4 * s,
-             img.width - b.margin / 2, b.y1 + 6 * s};
+LegendLayout legend_layout(const OverlayStyle& s, ColourField field, Range range) {
+  LegendLayout b;
+  b.margin = round_px(s.px(6));
+  b.bar_w = round_px(s.px(8));
+  b.gap = round_px(s.px(4));
+  b.tick_len = round_px(s.px(3));
+  if (field == ColourField::fragment) {
+    b.rows[0] = "intact sheet";
+    b.rows[1] = "broken fragments";
+    b.size = 2 * b.gap + default_font().line_height(s.em());
+  } else {
+    b.label = field_label(field);
+    b.ticks[0] = number(range.hi);
+    b.ticks[1] = number(0.5 * (range.lo + range.hi));
+    b.ticks[2] = number(range.lo);
+    int tick_w = 0;
+    for (const auto& t : b.ticks) tick_w = std::max(tick_w, text_width(t, s));
+    b.size = 2 * b.margin + std::max(text_width(b.label, s), b.bar_w + b.tick_len + b.gap + tick_w);
+  }
   return b;
 }
+
+void frame_rect(Image& img, int x0, int y0, int x1, int y1, int lw) {
+  fill_rect(img, x0 - lw, y0 - lw, x1 + lw, y0, ink);
+  fill_rect(img, x0 - lw, y1, x1 + lw, y1 + lw, ink);
+  fill_rect(img, x0 - lw, y0, x0, y1, ink);
+  fill_rect(img, x1, y0, x1 + lw, y1, ink);
+}
 }  // namespace
 
-Rect colour_bar_rect(const Image& img, ColourField field, Range range) { return bar_layout(img, field, range).panel; }
+Rect legend_rect(int width, int height, const OverlayStyle& s, ColourField field, Range range) {
+  const int size = legend_layout(s, field, range).size;
+  if (field == ColourField::fragment) return {0, height - size, width, height};
+  return {width - size, 0, width, height};
+}
 
-void draw_colour_bar(Image& img, ColourField field, Range range) {
-  const BarLayout b = bar_layout(img, field, range);
-  const int s = b.s, x0 = b.x0, x1 = b.x1, y0 = b.y0, y1 = b.y1;
-  fill_rect(img, b.panel.x0, b.panel.y0, b.panel.x1, b.panel.y1, paper);
-  draw_text(img, x1 - text_width(b.label, s), b.margin, b.label, s, ink);
+Rect scene_rect(int width, int height, const OverlayStyle& s, ColourField field, Range range) {
+  const Rect l = legend_rect(width, height, s, field, range);
+  if (field == ColourField::fragment) return {0, 0, width, l.y0};
+  return {0, 0, l.x0, height};
+}
+
+void draw_legend(Image& img, const OverlayStyle& s, ColourField field, Range range) {
+  const LegendLayout b = legend_layout(s, field, range);
+  const Rect strip = legend_rect(img.width, img.height, s, field, range);
+  const Font& font = default_font();
+  const int lh = font.line_height(s.em()), asc = font.ascent(s.em()), lw = s.line();
+  fill_rect(img, strip.x0, strip.y0, strip.x1, strip.y1, paper);
+  if (field == ColourField::fragment) {
+    // One line: swatch, text, swatch, text; swatches as tall as a capital, framed.
+    const int cap = round_px(0.73 * s.em()), y = strip.y0 + b.gap;
+    const int sy0 = y + asc - cap, sy1 = y + asc;
+    int x = b.margin;
+    for (int row = 0; row < 2; ++row) {
+      if (row == 0) fill_rect(img, x, sy0, x + b.bar_w, sy1, ice_sheet_colour);
+      else
+        for (int k = 0; k < 3; ++k)
+          fill_rect(img, x + k * b.bar_w / 3, sy0, x + (k + 1) * b.bar_w / 3, sy1, fragment_colour(k * 7 + 1));
+      frame_rect(img, x, sy0, x + b.bar_w, sy1, lw);
+      x += b.bar_w + b.gap;
+      x += draw_text(img, x, y, b.rows[row], s, ink) + 3 * b.gap;
+    }
+    return;
+  }
+  const int x0 = strip.x0 + b.margin, top = b.margin;
+  draw_text(img, x0, top, b.label, s, ink);
+  const int y0 = top + lh + round_px(s.px(6));
+  const int bar_h = std::max(16, std::min(img.height / 2, img.height - y0 - b.margin - lh / 2));
+  const int y1 = y0 + bar_h, x1 = x0 + b.bar_w;
   for (int y = y0; y < y1; ++y) {
-    double t = 1.0 - static_cast<double>(y - y0) / (b.bar_h - 1);
+    double t = 1.0 - static_cast<double>(y - y0) / (bar_h - 1);
     fill_rect(img, x0, y, x1, y + 1, field_map(field, t));
   }
-  // Frame and ticks.
-  draw_line(img, x0 - 1, y0 - 1, x1, y0 - 1, ink);
-  draw_line(img, x0 - 1, y1, x1, y1, ink);
-  draw_line(img, x0 - 1, y0 - 1, x0 - 1, y1, ink);
-  draw_line(img, x1, y0 - 1, x1, y1, ink);
+  // Frame, outside the bar, and ticks to its right.
+  frame_rect(img, x0, y0, x1, y1, lw);
   for (int k = 0; k < 3; ++k) {
-    int y = y0 + k * (b.bar_h - 1) / 2;
-    draw_line(img, x0 - 4 * s, y, x0 - 1, y, ink);
-    draw_text(img, x0 - 6 * s - text_width(b.ticks[k], s), y - 3 * s, b.ticks[k], s, ink);
+    const int y = y0 + k * (bar_h - 1) / 2;
+    fill_rect(img, x1, y - lw / 2, x1 + b.tick_len, y - lw / 2 + lw, ink);
+    draw_text(img, x1 + b.tick_len + b.gap, y - lh / 2, b.ticks[k], s, ink);
   }
 }
 
-void draw_fragment_legend(Image& img) {
-  const int s = ui_scale(img);
-  const int margin = 12 * s, sw = 10 * s;
-  const std::string a = "intact sheet", b = "broken fragments";
-  int w = std::max(text_width(a, s), text_width(b, s)) + sw + 6 * s;
-  int x0 = img.width - margin - w, y0 = margin;
-  fill_rect(img, x0 - 6 * s, y0 - 4 * s, img.width - margin / 2, y0 + 26 * s, paper);
-  fill_rect(img, x0, y0, x0 + sw, y0 + 7 * s, ice_sheet_colour);
-  draw_text(img, x0 + sw + 6 * s, y0, a, s, ink);
-  for (int k = 0; k < 3; ++k) fill_rect(img, x0 + k * sw / 3, y0 + 13 * s, x0 + (k + 1) * sw / 3, y0 + 20 * s, fragment_colour(k * 7 + 1));
-  draw_text(img, x0 + sw + 6 * s, y0 + 13 * s, b, s, ink);
-}
-
-void draw_load_inset(Image& img, const LoadCurve& c, double L) {
+void draw_load_inset(Image& img, const OverlayStyle& s, const Rect& scene, const LoadCurve& c, double L) {
   if (c.empty()) return;
-  const int s = ui_scale(img);
-  const int w = img.width * 32 / 100, h = img.height * 30 / 100, margin = 12 * s;
-  const int bx1 = img.width - margin, by1 = img.height - margin, bx0 = bx1 - w, by0 = by1 - h;
+  const Font& font = default_font();
+  const int lh = font.line_height(s.em()), lw = s.line();
+  const int sw = scene.x1 - scene.x0, sh = scene.y1 - scene.y0, margin = round_px(s.px(6));
+  const int w = std::min(std::max(sw * 32 / 100, round_px(s.px(130))), sw * 60 / 100);
+  const int h = std::min(std::max(sh * 30 / 100, round_px(s.px(75))), sh * 50 / 100);
+  const int bx1 = scene.x1 - margin, by1 = scene.y1 - margin, bx0 = bx1 - w, by0 = by1 - h;
   fill_rect(img, bx0, by0, bx1, by1, paper, 0.88f);
-  // Plot area inside the panel, room for labels.
-  const int px0 = bx0 + 8 * s + text_width("0000", s), px1 = bx1 - 8 * s, py0 = by0 + 14 * s, py1 = by1 - 14 * s;
   double lmin = *std::min_element(c.pushed_length.begin(), c.pushed_length.end());
   double lmax = *std::max_element(c.pushed_length.begin(), c.pushed_length.end());
   double fmax = std::max(1e-12, *std::max_element(c.force.begin(), c.force.end()));
   double fmin = std::min(0.0, *std::min_element(c.force.begin(), c.force.end()));
   if (!(lmax > lmin)) lmax = lmin + 1e-3;
+  const std::string top = number(fmax), left = number(lmin), right = number(lmax);
+  // Plot area inside the panel: room for the F label above, the L numbers below.
+  const int pad = round_px(s.px(4));
+  const int px0 = bx0 + pad + text_width(top, s) + pad, px1 = bx1 - pad;
+  const int py0 = by0 + pad + lh, py1 = by1 - pad - lh;
+  if (px1 - px0 < 8 || py1 - py0 < 8) return;  // no room at this text size
   auto X = [&](double l) { return px0 + (l - lmin) / (lmax - lmin) * (px1 - px0); };
   auto Y = [&](double f) { return py1 - (f - fmin) / (fmax - fmin) * (py1 - py0); };
-  draw_line(img, px0, py0, px0, py1, ink);
-  draw_line(img, px0, py1, px1, py1, ink);
+  draw_line(img, px0, py0, px0, py1, ink, lw);
+  draw_line(img, px0, py1, px1, py1, ink, lw);
   const Rgb past{0.10f, 0.25f, 0.60f}, future{0.70f, 0.72f, 0.76f}, marker{0.85f, 0.12f, 0.10f};
   // Thin the record to about two points per pixel column.
   const size_t n = c.pushed_length.size();
@@ -158,34 +183,32 @@ void draw_load_inset(Image& img, const LoadCurve& c, double L) {
     size_t j = i - stride;
     bool done = c.pushed_length[i] <= L;
     draw_line(img, X(c.pushed_length[j]), Y(c.force[j]), X(c.pushed_length[i]), Y(c.force[i]), done ? past : future,
-              done ? 2 : 1);
+              done ? 2 * lw : lw);
   }
   // F at the current L: the last sample with L_i <= L.
   for (size_t i = 0; i < n; ++i)
     if (c.pushed_length[i] <= L) { fl = c.force[i]; have = true; }
   if (have) {
     double mx = X(std::clamp(L, lmin, lmax)), my = Y(fl);
-    draw_line(img, mx, py0, mx, py1, marker);
-    fill_rect(img, int(mx) - 3 * s, int(my) - 3 * s, int(mx) + 3 * s + 1, int(my) + 3 * s + 1, marker);
+    const int r = round_px(s.px(2.5));
+    draw_line(img, mx, py0, mx, py1, marker, lw);
+    fill_rect(img, int(mx) - r, int(my) - r, int(mx) + r + 1, int(my) + r + 1, marker);
   }
-  draw_text(img, bx0 + 4 * s, by0 + 4 * s, "F [N]", s, ink);
-  draw_text(img, px1 - text_width("L [m]", s), by1 - 10 * s, "L [m]", s, ink);
-  std::string top = number(fmax), left = number(lmin), right = number(lmax);
-  draw_text(img, px0 - 3 * s - text_width(top, s), py0, top, s, ink);
-  draw_text(img, px0, py1 + 3 * s, left, s, ink);
-  draw_text(img, px1 - text_width(right, s) - text_width("L [m]", s) - 12 * s, py1 + 3 * s, right, s, ink);
+  draw_text(img, px0 + pad, by0 + pad / 2, "F [N]", s, ink);
+  draw_text(img, px0 - pad / 2 - text_width(top, s), py0 - lh / 2, top, s, ink);
+  draw_text(img, px0, py1 + pad / 2, left, s, ink);
+  const int lx = px1 - text_width("L [m]", s);
+  draw_text(img, lx, py1 + pad / 2, "L [m]", s, ink);
+  draw_text(img, lx - pad * 2 - text_width(right, s), py1 + pad / 2, right, s, ink);
 }
 
-void draw_time_label(Image& img, double time, double L, const std::string& extra) {
-  const int s = ui_scale(img);
+int header_height(const OverlayStyle& s) { return round_px(s.px(4)) * 2 + default_font().line_height(s.em()); }
+
+void draw_time_label(Image& img, const OverlayStyle& s, double time, double L, const std::string& extra) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "t = %.2f s   L = %.3f m", time, L);
-  const int margin = 12 * s;
-  int w = text_width(buf, s);
-  if (!extra.empty()) w = std::max(w, text_width(extra, s));
-  fill_rect(img, margin - 6 * s, margin - 4 * s, margin + w + 6 * s, margin + (extra.empty() ? 11 : 22) * s, paper, 0.8f);
-  draw_text(img, margin, margin, buf, s, ink);
-  if (!extra.empty()) draw_text(img, margin, margin + 11 * s, extra, s, ink);
+  const std::string text = extra.empty() ? std::string(buf) : std::string(buf) + "   " + extra;
+  draw_text(img, round_px(s.px(6)), round_px(s.px(4)), text, s, ink);
 }
 
 }  // namespace ice::render

@@ -45,6 +45,7 @@ in vec3 v_edge;
 flat in vec3 v_colour;
 uniform vec3 u_eye;
 uniform float u_edge_darkness;  // 0: no edges
+uniform float u_edge_width;     // [px]
 out vec4 o_colour;
 void main() {
   // Flat shading: the face normal from the screen-space derivatives of the
@@ -55,14 +56,16 @@ void main() {
   vec3 sun = normalize(vec3(0.35, -0.55, 0.76));
   float light = 0.36 + 0.50 * max(dot(n, sun), 0.0) + 0.22 * max(dot(n, v), 0.0);
   vec3 c = min(v_colour * light, vec3(1.0));
-  // Polygon edges, about 1 px wide and anti-aliased, from the distance to
-  // the nearest real edge in pixels; faded out on faces only a few pixels
-  // across, so a far view of many small elements does not turn dark.
+  // Polygon edges, about u_edge_width px wide and anti-aliased, from the
+  // distance to the nearest real edge in pixels; faded out on faces only a
+  // few edge widths across, so a far view of many small elements does not
+  // turn dark.
   vec3 w = fwidth(v_edge);
   vec3 px = v_edge / max(w, vec3(1e-6));
   float d = min(px.x, min(px.y, px.z));
   float size = 1.0 / max(max(w.x, w.y), w.z);  // smallest triangle height [px], roughly
-  float edge = (1.0 - smoothstep(0.4, 1.4, d)) * smoothstep(3.0, 12.0, size) * u_edge_darkness;
+  float ew = u_edge_width;
+  float edge = (1.0 - smoothstep(0.4 * ew, 1.4 * ew, d)) * smoothstep(3.0 * ew, 12.0 * ew, size) * u_edge_darkness;
   o_colour = vec4(c * (1.0 - edge), 1.0);
 }
 )";
@@ -298,6 +301,7 @@ Image Renderer::draw(const RunFrame& frame, const std::vector<Rgb>& colours, con
               float(camera.eye.z()));
   glUniform1i(glGetUniformLocation(m.body_prog, "u_bodies"), 0);
   glUniform1f(glGetUniformLocation(m.body_prog, "u_edge_darkness"), opt.edges ? opt.edge_darkness : 0.0f);
+  glUniform1f(glGetUniformLocation(m.body_prog, "u_edge_width"), std::max(opt.edge_width, 0.5f));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, m.body_tex);
   glBindVertexArray(m.vao);

@@ -156,17 +156,47 @@ ResolvedSequence resolve_sequence(const SceneModel& scene, const FrameSource& so
   validate(spec);
   ResolvedSequence r;
   RangeAccumulator acc{spec.colour};
+  const bool events = std::any_of(frames.begin(), frames.end(), [](const SequenceFrame& f) { return f.event >= 0; });
+  r.camera = !spec.camera.empty() ? spec.camera : events ? "interaction" : "iso";
+  const CameraPreset preset = r.camera == "custom" ? CameraPreset::iso : parse_preset(r.camera);
+  r.moving_camera = r.camera != "custom" && (preset == CameraPreset::edge || preset == CameraPreset::interaction);
+  std::vector<Box> zones;
+  std::vector<double> times;
   for (const auto& sf : frames) {
     RunFrame f = source.frame(sf.frame);
     check_frame(scene, f);
     if (!spec.range) acc.add(scene, f, spec.damage);
     r.box.add(scene_box(scene, f));
+    if (r.moving_camera) {
+      zones.push_back(preset == CameraPreset::edge ? edge_box(scene, f) : interaction_box(scene, f));
+      if (zones.back().empty()) zones.back() = scene_box(scene, f);
+      times.push_back(f.time);
+    }
   }
   r.range = spec.range ? *spec.range : acc.range();
   if (r.box.empty()) throw Error("the scene has no bodies to draw");
-  const double aspect = static_cast<double>(spec.width) / spec.height;
-  if (spec.camera == "custom") r.camera = spec.custom_camera;
-  else if (parse_preset(spec.camera) != CameraPreset::edge) r.camera = preset_camera(parse_preset(spec.camera), r.box, aspect);
+
+  r.style.dpi = spec.dpi;
+  r.style.font_pt = spec.font_pt;
+  r.scene = spec.colour_bar ? scene_rect(spec.width, spec.height, r.style, spec.colour, r.range)
+                            : Rect{0, 0, spec.width, spec.height};
+  if (spec.labels) r.scene.y0 += header_height(r.style);
+  if (r.scene.width() < 16 || r.scene.height() < 16)
+    throw Error("the legend (at " + fmt(spec.font_pt) + " pt, " + fmt(spec.dpi) + " dpi) leaves no room for the scene in " +
+                std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                " px; use a larger image, a smaller font size or no colour bar");
+  const double aspect = static_cast<double>(r.scene.width()) / r.scene.height();
+  if (r.camera == "custom") {
+    r.cameras.assign(frames.size(), spec.custom_camera);
+  } else if (preset == CameraPreset::edge) {
+    // The edge camera refits every frame (as it always has): no smoothing.
+    for (const Box& b : zones) r.cameras.push_back(edge_camera(b, aspect));
+  } else if (preset == CameraPreset::interaction) {
+    for (const Box& b : follow_boxes(zones, times, interaction_follow_speed))
+      r.cameras.push_back(interaction_camera(b, aspect));
+  } else {
+    r.cameras.assign(frames.size(), preset_camera(preset, r.box, aspect));
+  }
   return r;
 }
 
@@ -186,11 +216,14 @@ std::string resolved_spec_json(const RenderSpec& spec, const ResolvedSequence& r
   j["tool"] = "icerender";
   j["width"] = spec.width;
   j["height"] = spec.height;
-  if (r.camera) {
-    j["camera"] = {{"preset", spec.camera}, {"eye", vec(r.camera->eye)}, {"target", vec(r.camera->target)},
-                   {"up", vec(r.camera->up)}, {"fov_deg", r.camera->fov_deg}};
+  j["dpi"] = spec.dpi;
+  j["font_pt"] = spec.font_pt;
+  if (!r.moving_camera && !r.cameras.empty()) {
+    const Camera& c = r.cameras.front();
+    j["camera"] = {{"preset", r.camera}, {"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)},
+                   {"fov_deg", c.fov_deg}};
   } else {
-    j["camera"] = spec.camera;  // edge: moves with the ice edge
+    j["camera"] = r.camera;  // moves: each frame's eye and target are listed with the frame
   }
   j["colour"] = field_name(spec.colour);
   j["damage"] = spec.damage == DamageReduce::max ? "max" : "mean";
@@ -201,28 +234,40 @@ std::string resolved_spec_json(const RenderSpec& spec, const ResolvedSequence& r
   j["inset"] = spec.inset;
   j["samples"] = spec.samples;
   j["resolved"] = {{"range_source", spec.range ? "manual" : "series"},
-                   {"scene_box", {vec(r.box.lo), vec(r.box.hi)}}};
+                   {"scene_box", {vec(r.box.lo), vec(r.box.hi)}},
+                   {"scene_px", {r.scene.x0, r.scene.y0, r.scene.x1, r.scene.y1}}};
   json list = json::array();
-  for (const auto& f : frames) list.push_back({{"frame", f.frame}, {"time", f.time}, {"event", f.event}});
+  for (size_t k = 0; k < frames.size(); ++k) {
+    json f = {{"frame", frames[k].frame}, {"time", frames[k].time}, {"event", frames[k].event}};
+    if (r.moving_camera) f["eye"] = vec(r.cameras[k].eye), f["target"] = vec(r.cameras[k].target);
+    list.push_back(f);
+  }
   j["frames"] = list;
   return j.dump(2) + "\n";
 }
 
+std::unique_ptr<Renderer> make_renderer(const SceneModel& scene, const RenderSpec& spec, const ResolvedSequence& r) {
+  return std::make_unique<Renderer>(scene, r.scene.width(), r.scene.height(), resolved_samples(spec, scene.body_count()));
+}
+
 Image render_frame(Renderer& renderer, const SceneModel& scene, const RunFrame& frame, const RenderSpec& spec,
-                   const ResolvedSequence& r, const LoadCurve& curve, int event) {
+                   const ResolvedSequence& r, int position, const LoadCurve& curve, int event) {
+  if (renderer.width() != r.scene.width() || renderer.height() != r.scene.height())
+    throw Error("render_frame: the renderer is not the sequence's scene size (use make_renderer)");
+  if (position < 0 || position >= static_cast<int>(r.cameras.size()))
+    throw Error("render_frame: frame " + std::to_string(position) + " is not in the sequence");
   auto colours = body_colours(scene, frame, spec.colour, r.range, spec.damage);
-  const double aspect = static_cast<double>(spec.width) / spec.height;
-  Camera cam = r.camera ? *r.camera : edge_camera(scene, frame, aspect);
   DrawOptions opt;
   opt.edges = spec.edges;
-  Image img = renderer.draw(frame, colours, cam, r.box, opt);
-  if (spec.colour_bar) {
-    if (spec.colour == ColourField::fragment) draw_fragment_legend(img);
-    else draw_colour_bar(img, spec.colour, r.range);
-  }
+  opt.edge_width = static_cast<float>(std::max(1.0, spec.dpi / 144.0));
+  const Image drawn = renderer.draw(frame, colours, r.cameras[position], r.box, opt);
+  Image img(spec.width, spec.height);  // white: the paper of the header and the legend strip
+  for (int y = 0; y < drawn.height; ++y) std::copy_n(drawn.at(0, y), 4 * drawn.width, img.at(r.scene.x0, r.scene.y0 + y));
+  if (spec.colour_bar) draw_legend(img, r.style, spec.colour, r.range);
   if (spec.labels)
-    draw_time_label(img, frame.time, frame.pushed_length, event >= 0 ? "peak event " + std::to_string(event + 1) : "");
-  if (spec.inset) draw_load_inset(img, curve, frame.pushed_length);
+    draw_time_label(img, r.style, frame.time, frame.pushed_length,
+                    event >= 0 ? "peak event " + std::to_string(event + 1) : "");
+  if (spec.inset) draw_load_inset(img, r.style, r.scene, curve, frame.pushed_length);
   return img;
 }
 
@@ -256,6 +301,7 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
   rep.spec_path = spec_path;
   RenderSpec used = spec;
   used.samples = resolved_samples(spec, scene.body_count());
+  used.camera = r.camera;
   std::string text = resolved_spec_json(used, r, frames);
   if (!opt.source_id.empty()) {
     json j = json::parse(text);
@@ -291,9 +337,9 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
     if (!redo && fs::exists(files[k])) {
       ++rep.skipped;
     } else {
-      if (!renderer) renderer = std::make_unique<Renderer>(scene, spec.width, spec.height, used.samples);
+      if (!renderer) renderer = make_renderer(scene, used, r);
       RunFrame f = source.frame(frames[k].frame);
-      write_png(files[k], render_frame(*renderer, scene, f, spec, r, curve, frames[k].event));
+      write_png(files[k], render_frame(*renderer, scene, f, used, r, static_cast<int>(k), curve, frames[k].event), spec.dpi);
       ++rep.rendered;
     }
     if (progress) progress(static_cast<int>(k) + 1, static_cast<int>(frames.size()));

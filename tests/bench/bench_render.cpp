@@ -106,9 +106,9 @@ void BM_RenderFrameToPng(benchmark::State& state) {
   spec.colour = ColourField::damage;
   spec.inset = true;
   ResolvedSequence res = resolve_sequence(b.scene, src, spec, {{0, b.frame.time, -1}});
-  Renderer r(b.scene, spec.width, spec.height, resolved_samples(spec, b.scene.body_count()));
+  auto r = make_renderer(b.scene, spec, res);
   const std::string out = (std::filesystem::temp_directory_path() / "bench_render_frame.png").string();
-  for (auto _ : state) write_png(out, render_frame(r, b.scene, b.frame, spec, res, b.curve));
+  for (auto _ : state) write_png(out, render_frame(*r, b.scene, b.frame, spec, res, 0, b.curve));
   std::filesystem::remove(out);
   state.SetItemsProcessed(state.iterations());
 }

@@ -1,12 +1,15 @@
 // icerender from the command line: what -o names (one PNG image, a folder
 // of frames, or a refused picture format), decided before the run is read;
-// and icesim -q, which makes its run, says nothing.
+// print sizes; the interaction camera as the default for peak events; and
+// icesim -q, which makes its run, says nothing.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "cli_support.hpp"
+#include "icerender/image.hpp"
 
 using namespace ice::test;
 namespace fs = std::filesystem;
@@ -57,4 +60,45 @@ TEST_CASE("icerender -o: FILE.png in any case is one image, other formats are re
   INFO(seq.output);
   CHECK(seq.status == 0);
   CHECK(fs::is_regular_file(d.path / "frames" / "frame_00000.png"));
+
+  // Print size: 120 x 80 mm at 300 dpi is 1417 x 945 px, and the PNG says 300 dpi.
+  const CommandResult print = run_tool("icerender", d / "run.h5" + " -o " + d / "fig.png" +
+                                                        " --size 120x80mm --dpi 300 --font-size 8 -q");
+  INFO(print.output);
+  REQUIRE(print.status == 0);
+  const ice::render::Image fig = ice::render::read_png((d / "fig.png"));
+  CHECK(fig.width == 1417);
+  CHECK(fig.height == 945);
+  {
+    std::ifstream in(d / "fig.png", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t at = bytes.find("pHYs");
+    REQUIRE(at != std::string::npos);
+    const auto b = [&](size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 4 + i])); };
+    CHECK(((b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3)) == 11811u);  // pixels per metre: 300 / 0.0254
+  }
+  for (const char* bad : {" --size 120x80", " --size 120x80mm --width 800", " --size 120x80mm --dpi 5",
+                          " --font-size 200"}) {
+    CAPTURE(bad);
+    const CommandResult r = run_tool("icerender", d / "run.h5" + " -o " + d / "bad.png" + bad);
+    CHECK(r.status == 1);
+    CHECK(count_lines(r.output) == 1);
+    CHECK_FALSE(fs::exists(d.path / "bad.png"));
+  }
+
+  // A sequence of peak events is drawn with the interaction camera unless told otherwise.
+  std::ofstream(d / "events.json") << R"({"events": [{"start_time": 0.0, "peak_time": 0.005, "end_time": 0.01}]})";
+  const CommandResult ev = run_tool("icerender", d / "run.h5" + " -o " + d / "events" + " --events " +
+                                                     d / "events.json" + " --before 0 --after 0 -q");
+  INFO(ev.output);
+  REQUIRE(ev.status == 0);
+  std::ifstream spec_in(d.path / "events" / "render.json");
+  const std::string spec((std::istreambuf_iterator<char>(spec_in)), std::istreambuf_iterator<char>());
+  CHECK(spec.find("\"camera\": \"interaction\"") != std::string::npos);
+  const CommandResult side = run_tool("icerender", d / "run.h5" + " -o " + d / "events_side" + " --events " +
+                                                       d / "events.json" + " --camera side -q");
+  CHECK(side.status == 0);
+  std::ifstream side_in(d.path / "events_side" / "render.json");
+  const std::string side_spec((std::istreambuf_iterator<char>(side_in)), std::istreambuf_iterator<char>());
+  CHECK(side_spec.find("\"preset\": \"side\"") != std::string::npos);
 }

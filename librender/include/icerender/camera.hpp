@@ -1,7 +1,8 @@
 // Cameras: perspective, eye / target / up, vertical field of view. Presets
 // (side, iso, top) are fitted so that a box (the scene over the whole
 // sequence) is inside the image with a margin; "edge" follows the ice edge at
-// the structure.
+// the structure; "interaction" frames the structure and the ice at it (the
+// rubble), following it smoothly through a sequence.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -27,8 +28,8 @@ struct Camera {
 // World-space box of every vertex of the bodies (roles filter: all if empty).
 Box scene_box(const SceneModel& scene, const RunFrame& frame, const std::vector<BodyRole>& roles = {});
 
-enum class CameraPreset { side, iso, top, edge };
-// "side", "iso", "top", "edge"; ice::Error listing them otherwise.
+enum class CameraPreset { side, iso, top, edge, interaction };
+// "side", "iso", "top", "edge", "interaction"; ice::Error listing them otherwise.
 CameraPreset parse_preset(const std::string& name);
 std::string preset_name(CameraPreset p);
 
@@ -48,6 +49,25 @@ Camera preset_camera(CameraPreset preset, const Box& box, double aspect);
 // and everything ice within it; seen like iso but from closer in.
 Box edge_box(const SceneModel& scene, const RunFrame& frame, double ahead = 1.5);
 Camera edge_camera(const SceneModel& scene, const RunFrame& frame, double aspect);
+Camera edge_camera(const Box& edge, double aspect);  // fitted to an edge_box
+
+// The interaction zone at one frame: the structure's box and every vertex of
+// the ice bodies (not the static ice cover) that are at the structure or
+// are rubble: a centroid within `reach` m of the structure's box in plan,
+// or a body out of the sheet's plane (its centroid more than half its
+// thickness above or below the intact sheet's median centroid level, or its
+// normal tilted more than 15 degrees). Without a structure: the whole scene.
+Box interaction_box(const SceneModel& scene, const RunFrame& frame, double reach = 2.0);
+
+// Boxes that follow `boxes` (one per frame at `times` [s], any order)
+// without jumps: each face of box k is the farthest that face of any box j
+// reaches after moving back by `speed` * |t_k - t_j|, so every result holds
+// its own box and no face moves faster than `speed` [m/s of simulated time].
+std::vector<Box> follow_boxes(const std::vector<Box>& boxes, const std::vector<double>& times, double speed);
+
+// The interaction camera: from the sheet's side, 30 degrees round towards
+// the sheet and 20 degrees down, fitted to `zone` with an 8 % margin.
+Camera interaction_camera(const Box& zone, double aspect);
 
 // Near/far planes that hold `box` (and the eye never inside the near plane).
 void clip_planes(const Camera& c, const Box& box, double* near_plane, double* far_plane);

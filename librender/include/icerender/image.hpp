@@ -16,8 +16,9 @@ struct Image {
 };
 
 // Writes RGB (alpha dropped) PNG through ice::AtomicPath: the target is either
-// complete or untouched.
-void write_png(const std::string& path, const Image& image);
+// complete or untouched. dpi > 0 is recorded (pHYs chunk), so documents
+// place the image at its print size.
+void write_png(const std::string& path, const Image& image, double dpi = 0.0);
 Image read_png(const std::string& path);  // ice::Error naming the file if not a PNG
 
 // Per-pixel difference statistics over the RGB channels (0..255 scale).

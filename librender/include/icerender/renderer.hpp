@@ -20,6 +20,7 @@ namespace ice::render {
 struct DrawOptions {
   bool edges = true;
   float edge_darkness = 0.55f;  // edge colour = face colour x (1 - darkness)
+  float edge_width = 1.0f;      // [px]; icerender scales it with the output DPI
   Rgb background{1.0f, 1.0f, 1.0f};
   float water_alpha = 0.45f;
   double water_margin = 0.08;   // the water plane covers the scene box plus this fraction each side

@@ -5,9 +5,11 @@
 // an H.264 video through ffmpeg.
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "icerender/overlay.hpp"
 #include "icerender/renderer.hpp"
 #include "icerender/spec.hpp"
 
@@ -58,22 +60,37 @@ struct SequenceReport {
 };
 
 // What a sequence resolves to before drawing: the colour range and the box
-// over all its frames (so frames are comparable), and the fixed camera of
-// a preset or custom spec.
+// over all its frames (so frames are comparable), the camera of every frame
+// (one fixed camera for side/iso/top/custom; edge and interaction move), the
+// overlay sizes, and the part of the image the scene is drawn in (the
+// header and legend strips, when shown, are the rest: the header along the
+// top, the legend at the right or the bottom).
 struct ResolvedSequence {
   Range range;
   Box box;
-  std::optional<Camera> camera;  // empty for "edge" (it moves with the edge)
+  std::string camera;           // the preset used ("custom" for eye/target)
+  std::vector<Camera> cameras;  // one per sequence frame
+  bool moving_camera = false;   // edge, interaction
+  OverlayStyle style;
+  Rect scene;                   // the part of the image the scene is drawn in [px]
 };
+// The interaction camera follows the zone's box with faces moving at most
+// this fast [m/s of simulated time].
+inline constexpr double interaction_follow_speed = 0.25;
+
 ResolvedSequence resolve_sequence(const SceneModel& scene, const FrameSource& source, const RenderSpec& spec,
                                   const std::vector<SequenceFrame>& frames);
 // The resolved spec as JSON text (what render.json holds).
 std::string resolved_spec_json(const RenderSpec& spec, const ResolvedSequence& r,
                                const std::vector<SequenceFrame>& frames);
 
-// Draws one frame with overlays (colour bar, labels, inset) as the spec says.
+// A renderer of the scene part of a resolved sequence's images.
+std::unique_ptr<Renderer> make_renderer(const SceneModel& scene, const RenderSpec& spec, const ResolvedSequence& r);
+// Draws frame `position` of the sequence (the frame itself is `frame`) with
+// overlays (legend strip, labels, inset) as the spec says; `renderer` from
+// make_renderer.
 Image render_frame(Renderer& renderer, const SceneModel& scene, const RunFrame& frame, const RenderSpec& spec,
-                   const ResolvedSequence& r, const LoadCurve& curve, int event = -1);
+                   const ResolvedSequence& r, int position, const LoadCurve& curve, int event = -1);
 
 // Renders the sequence. progress(done, total) after each frame.
 SequenceReport render_sequence(const SceneModel& scene, const FrameSource& source, const RenderSpec& spec,

@@ -4,7 +4,12 @@
 //
 // JSON keys (all optional):
 //   "width", "height"   image size [px] (default 1280 x 720)
-//   "camera"            "side" | "iso" | "top" | "edge", or
+//   "size"              print size instead: "120x80mm", "12x8cm" or "4.7x3.1in",
+//                       converted to pixels at "dpi"
+//   "dpi"               output resolution [dots per inch] (default 96): text,
+//                       lines and edges are sized for it, and the PNG records it
+//   "font_pt"           text size [pt] (default 9)
+//   "camera"            "iso" | "side" | "top" | "edge" | "interaction", or
 //                       {"eye": [x,y,z], "target": [x,y,z], "up": [x,y,z], "fov_deg": 30} [m, degrees]
 //   "colour"            "fragment" | "damage" | "speed" | "elevation" ("color" accepted)
 //   "damage"            "max" | "mean": a body's damage from its beams'
@@ -24,7 +29,11 @@ namespace ice::render {
 
 struct RenderSpec {
   int width = 1280, height = 720;
-  std::string camera = "iso";  // preset name, or "custom" (then custom_camera)
+  double dpi = 96.0;     // [dots per inch]
+  double font_pt = 9.0;  // [pt]
+  // Preset name, "custom" (then custom_camera), or "" for the default:
+  // interaction for a sequence of peak events, iso otherwise.
+  std::string camera;
   Camera custom_camera;
   ColourField colour = ColourField::fragment;
   DamageReduce damage = DamageReduce::max;
@@ -36,6 +45,13 @@ struct RenderSpec {
 // The multisampling used for a scene: spec.samples, or for auto 4 up to
 // 10 000 bodies and 1 above.
 int resolved_samples(const RenderSpec& spec, int body_count);
+
+// A print size "WxHmm", "WxHcm" or "WxHin" (e.g. "120x80mm") in pixels at
+// `dpi`, rounded to the nearest pixel; ice::Error naming the text otherwise.
+struct PixelSize {
+  int width = 0, height = 0;
+};
+PixelSize print_size_pixels(const std::string& size, double dpi);
 
 // Parses spec JSON text; `where` names the source in error messages.
 // Unknown keys and wrong types are ice::Error.

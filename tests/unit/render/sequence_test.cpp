@@ -100,12 +100,17 @@ TEST_CASE("the colour range is series-wide and the same for every frame of a seq
   // Rendered: the colour bar (same range) is pixel-identical in the first and last frame.
   spec.width = 320;
   spec.height = 200;
-  Renderer renderer(t.scene, spec.width, spec.height);
-  Image i0 = render_frame(renderer, t.scene, src.frames[0], spec, r, {});
-  Image i2 = render_frame(renderer, t.scene, src.frames[2], spec, r, {});
-  const Rect bar = colour_bar_rect(i0, spec.colour, r.range);
+  r = resolve_sequence(t.scene, src, spec, seq);
+  auto renderer = make_renderer(t.scene, spec, r);
+  Image i0 = render_frame(*renderer, t.scene, src.frames[0], spec, r, 0, {});
+  Image i2 = render_frame(*renderer, t.scene, src.frames[2], spec, r, 2, {});
+  const Rect bar = legend_rect(i0.width, i0.height, r.style, spec.colour, r.range);
   REQUIRE(bar.x1 - bar.x0 > 20);
   REQUIRE(bar.y1 - bar.y0 > 60);
+  // The strip is beside the scene, not over it.
+  CHECK(bar.x0 == r.scene.x1);
+  CHECK(renderer->width() == r.scene.x1);
+  CHECK(renderer->height() == r.scene.height());
   int differing_bar = 0, differing_scene = 0;
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
