@@ -6,51 +6,10 @@
 // change confirms (1e-9 relative).
 #include <catch2/catch.hpp>
 
-#include "contact_support.hpp"
-#include "ice/structures.hpp"
+#include "verification/incline_scenario.hpp"
 
 using namespace ice;
 using namespace ice::contact_test;
-
-namespace {
-
-struct Slope {
-  Model m;
-  int block = -1, plane = -1;
-  Vec3 downhill = Vec3::Zero();
-};
-
-// Block (0.2 m along the slope, 0.2 m across, 0.045 m thick) lying on the
-// slope at its normal equilibrium overlap.
-Slope slope(double angle_deg, BodyRole plane_role) {
-  Slope r;
-  Model& m = r.m;
-  m = bare_model();
-  m.switches.gravity = true;
-  const double th = angle_deg * pi / 180.0;
-  InclinedPlane ip;
-  ip.angle = th;
-  ip.width = 1.0;
-  ip.bottom_z = -1.0;
-  ip.top_z = 1.0;
-  ip.thickness = 0.3;
-  r.plane = add_structure(m, inclined_plane_shape(ip), "plane", StructureType::inclined_plane, plane_role);
-  const Vec3 n(std::sin(th), 0, std::cos(th));
-  r.downhill = Vec3(std::cos(th), 0, -std::sin(th));
-  const double L = 0.2, h = 0.045;
-  const double kn = contact_coefficients(m).normal_stiffness;
-  const double pressure = m.ice_density * h * m.gravity * std::cos(th);
-  const double overlap = pressure / kn;
-  const Mat3 R = Eigen::AngleAxisd(th, Vec3::UnitY()).toRotationMatrix();  // z -> n
-  const Vec3 centre = Vec3(0, 0, 0) + (0.5 * h - overlap) * n;                // above the waterline point
-  const ConvexPolyhedron box = ConvexPolyhedron::box(Vec3(-L / 2, -L / 2, -h / 2), Vec3(L / 2, L / 2, h / 2));
-  r.block = add_body(m, box.transformed(R, centre), m.ice_density, BodyKind::dynamic, BodyRole::ice);
-  finalize(m);
-  m.dt = 0.5 * stable_time_step(m);
-  return r;
-}
-
-}  // namespace
 
 TEST_CASE("contact: block stays on a 17.8 deg slope with mu = 0.34") {
   Slope sl = slope(17.8, BodyRole::ice_cover);
@@ -67,20 +26,9 @@ TEST_CASE("contact: block stays on a 17.8 deg slope with mu = 0.34") {
 
 TEST_CASE("contact: block slides on a 19.8 deg slope at g (sin - mu cos)") {
   Slope sl = slope(19.8, BodyRole::ice_cover);
-  Model& m = sl.m;
-  State s = initial_state(m);
-  Workspace w;
-  const double th = 19.8 * pi / 180.0;
-  const double expected = m.gravity * (std::sin(th) - 0.34 * std::cos(th));
-  const int n1 = static_cast<int>(0.2 / m.dt), n2 = static_cast<int>(1.0 / m.dt);
-  double v1 = 0, t1 = 0;
-  for (int i = 0; i < n2; ++i) {
-    step(m, s, w);
-    if (i + 1 == n1) v1 = s.velocity[sl.block].dot(sl.downhill), t1 = s.time;
-  }
-  const double a = (s.velocity[sl.block].dot(sl.downhill) - v1) / (s.time - t1);
-  INFO("acceleration " << a << " expected " << expected);
-  CHECK(a == Approx(expected).epsilon(0.02));
+  const Sliding r = sliding(sl, 19.8);
+  INFO("acceleration " << r.acceleration << " expected " << r.expected);
+  CHECK(r.acceleration == Approx(r.expected).epsilon(0.02));
 }
 
 TEST_CASE("contact: structure load is the reaction of the ice (block on the 50 deg plane)") {

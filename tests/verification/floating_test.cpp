@@ -5,39 +5,11 @@
 #include <cmath>
 #include <vector>
 
-#include "ice/step.hpp"
-#include "verification/lattice.hpp"
+#include "verification/heave_scenario.hpp"
 
 using namespace ice;
-
-namespace {
-
-constexpr double h = 0.045, rho_i = 930.0;
-
-struct Slab {
-  Model m;
-  State s;
-  Workspace w;
-};
-
-// A 0.5 m x 0.5 m slab released from rest with its bottom at depth
-// draft + offset.
-Slab released_slab(double offset, double drag_coefficient) {
-  Slab sl;
-  sl.m = test::bare_model(true, true, false);
-  sl.m.water.drag_coefficient = drag_coefficient;
-  const double draft = rho_i / sl.m.water.density * h;
-  add_body(sl.m, ConvexPolyhedron::box(Vec3(0, 0, -draft - offset), Vec3(0.5, 0.5, h - draft - offset)), rho_i,
-           BodyKind::dynamic, BodyRole::ice);
-  finalize(sl.m);
-  sl.m.dt = 2e-4;
-  sl.s = initial_state(sl.m);
-  return sl;
-}
-
-double draft_of(const Slab& sl) { return -(sl.s.position[0].z() - 0.5 * h); }
-
-}  // namespace
+using namespace ice::test;
+using namespace ice::test::slab;
 
 TEST_CASE("Floating slab settles to the draft rho_i/rho_w h within 1e-4", "[verification][water]") {
   Slab sl = released_slab(0.0005, 1.0);
@@ -66,17 +38,10 @@ TEST_CASE("Floating slab settles to the draft rho_i/rho_w h within 1e-4", "[veri
 TEST_CASE("Floating slab heaves at omega = sqrt(rho_w g/(rho_i h)) within 2 %", "[verification][water]") {
   Slab sl = released_slab(0.001, 0.0);
   const double draft = 0.04185;
-  std::vector<double> crossings;  // upward crossings of the draft through the equilibrium
-  double prev = draft_of(sl) - draft, prev_t = 0.0;
-  while (sl.s.time < 3.0) {
-    step(sl.m, sl.s, sl.w);
-    const double x = draft_of(sl) - draft;
-    if (prev < 0.0 && x >= 0.0) crossings.push_back(prev_t + (sl.s.time - prev_t) * (-prev) / (x - prev));
-    prev = x, prev_t = sl.s.time;
-  }
+  const Heave r = heave(sl, draft, 3.0);  // upward crossings of the draft through the equilibrium
+  const std::vector<double>& crossings = r.crossings;
   REQUIRE(crossings.size() >= 4);
-  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  const double omega = 2.0 * pi / period;
+  const double omega = r.omega;
   INFO("omega " << omega << " rad/s from " << crossings.size() << " crossings");
   CHECK(std::abs(omega / 15.31 - 1.0) < 0.02);
   // No drag, no damping: the ledger closes (buoyancy and gravity potentials).
