@@ -1,7 +1,10 @@
 # Thin wrapper around CMake: the README's two commands.
 #   make demo   install what is missing, build, run the demo case into out/demo/
 #   make test   install what is missing, build, run every test through ctest
-# Other targets: deps, build, bench, asan-test, validation, validation-report, layers, clean.
+# Other targets: deps, build, bench, real-case, runtime-error, asan-test, validation,
+# validation-report, layers, clean.
+#   make runtime-error          run time against error: table and plot in out/runtime-error/ (hours)
+#   make runtime-error QUICK=1  the same pipeline on a tiny sweep (a minute or two), into out/runtime-error-quick/
 
 MAKEFLAGS += --no-print-directory
 
@@ -15,7 +18,7 @@ DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev li
   libosmesa6-dev libcli11-dev nlohmann-json3-dev libhdf5-dev catch2 libpng-dev \
   libbenchmark-dev gnuplot-nox ffmpeg python3
 
-.PHONY: all deps configure build demo test bench asan-test validation validation-report layers clean
+.PHONY: all deps configure build demo test bench real-case runtime-error asan-test validation validation-report layers clean
 
 all: build
 
@@ -46,6 +49,19 @@ test: build
 
 bench: build
 	@bash tests/bench/run.sh $(BUILD)/bench
+
+# The real-case benchmark scenes (checkpoints of the validation case at
+# L = 2, 5, 10 m; about 1.5 h to make, once) timed per stage on 1 and 2
+# threads: tests/bench/real_case.sh, results in out/real-case/.
+real-case: build
+	@BIN=$(BIN) BENCH=$(BUILD)/bench bash tests/bench/real_case.sh
+
+# Run time against error (tests/bench/runtime_error.sh, docs/performance.md):
+# the analytic cases and the Saarinen case to L = 2 m on three seeds at a
+# sweep of time step, element size and skin. QUICK=1: a tiny sweep.
+QUICK ?=
+runtime-error: build
+	@QUICK=$(QUICK) BIN=$(BIN) BENCH=$(BUILD)/bench bash tests/bench/runtime_error.sh
 
 # The Saarinen validation ensemble: run what is unfinished (hours per run,
 # resumable, results in cases/saarinen2000/results/), then the report into

@@ -11,6 +11,8 @@ PIN=(); command -v taskset >/dev/null && PIN=(taskset -c 0)
 for b in "$DIR"/*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
+  # Scene programs with their own arguments and scripts (real_case.sh, runtime_error.sh).
+  case $name in bench_real_case|bench_runtime_error) continue ;; esac
   echo "== $name"
   "${PIN[@]}" "$b" --benchmark_out="$OUT/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done

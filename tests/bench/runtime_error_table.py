@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Table and plot of run time against error (tests/bench/runtime_error.sh).
+
+  runtime_error_table.py OUT REFERENCE_DT CASE_DT UNTIL
+
+Reads OUT/analytic.jsonl (bench_runtime_error) and OUT/saarinen.jsonl (one
+line per Saarinen run); writes OUT/table.md and OUT/runtime_error.png
+(gnuplot): relative error against CPU time, the defaults marked. For the
+Saarinen case the error of a setting is the difference of its seed mean from
+the reference's seed mean (finest time step, default skin), relative to the
+reference; the yardstick is the reference's spread between seeds (sample
+standard deviation over the mean).
+"""
+import glob
+import hashlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+out, reference_dt, case_dt, until = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+SPEED = 0.05  # the case's drive.speed [m/s]: L = speed x t
+
+
+def lines(path):
+    with open(path) as f:
+        return [json.loads(l) for l in f if l.strip()]
+
+
+analytic = lines(os.path.join(out, "analytic.jsonl"))
+runs = lines(os.path.join(out, "saarinen.jsonl"))
+# Each run's F-L record (fl.csv beside its result.json), hashed: a setting
+# that only saves work (the skin) must leave the record byte for byte.
+records = {}
+for path in glob.glob(os.path.join(out, "saarinen", "*", "result.json")):
+    with open(path) as f:
+        r = json.load(f)
+    with open(os.path.join(os.path.dirname(path), "fl.csv"), "rb") as f:
+        records[(r["seed"], r["dt_s"], r["skin_m"])] = hashlib.sha256(f.read()).hexdigest()
+
+md = ["# Run time against error", "",
+      "Made by `tests/bench/runtime_error.sh` (`make runtime-error`); CPU time of one thread per run. "
+      "Defaults (the value each test or the case uses) in **bold**.", "",
+      "## Analytic verification scenarios", "",
+      "| scenario | error measure | setting | value | dt [s] | steps | error | CPU [s] |",
+      "|---|---|---|---:|---:|---:|---:|---:|"]
+for r in analytic:
+    value = "0 (derived)" if r["setting"] == "skin_m" and r["value"] == 0 else "%g" % r["value"]
+    if r["default"]:
+        value = "**%s**" % value
+    md.append("| %s | %s | %s | %s | %.3g | %d | %.3g | %.3g |" % (
+        r["scenario"], r["measure"], r["setting"], value, r["dt_s"], r["steps"], r["error"], r["cpu_s"]))
+
+# Saarinen: group the runs by setting (dt, skin), seeds within.
+groups = {}
+for r in runs:
+    groups.setdefault((r["dt_s"], r["skin_m"]), []).append(r)
+reference = groups.get((reference_dt, 0.0), [])
+metrics = [("max_line_load_kN_per_m", "max q"), ("mean_line_load_kN_per_m", "mean q"), ("events", "events")]
+
+
+def mean(group, key):
+    return statistics.fmean(float(r[key]) for r in group)
+
+
+def spread(group, key):  # sample standard deviation over the mean
+    values = [float(r[key]) for r in group]
+    m = statistics.fmean(values)
+    return statistics.stdev(values) / m if len(values) > 1 and m != 0 else float("nan")
+
+
+md += ["", "## Saarinen case to t = %g s (L = %g m)" % (until, SPEED * until), "",
+       "Seed means; error = |mean - reference mean| / reference mean, reference: dt = %g s, derived skin "
+       "(%d seeds). The yardstick of what an error means in this chaotic process is the reference's spread "
+       "between seeds (standard deviation / mean)." % (reference_dt, len(reference)), ""]
+md.append("| dt [s] | skin [m] | seeds | CPU per run [s] | max q [kN/m] | mean q [kN/m] | events | "
+          "error max q | error mean q | error events | record as at the case's dt, derived skin |")
+md.append("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+saarinen_points = []
+for (dt, skin), g in sorted(groups.items()):
+    errors = []
+    for key, _ in metrics:
+        ref = mean(reference, key) if reference else float("nan")
+        errors.append(abs(mean(g, key) - ref) / ref if reference and ref != 0 else float("nan"))
+    default = dt == case_dt and skin == 0.0
+    label = ("**%g**" if default else "%g") % dt
+    same = [(r["seed"], dt, skin) in records and
+            records[(r["seed"], dt, skin)] == records.get((r["seed"], case_dt, 0.0)) for r in g]
+    identical = "-" if dt != case_dt or default else "byte for byte" if all(same) else "differs"
+    md.append("| %s | %s | %d | %.3g | %.4g | %.4g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+        label, "0 (derived)" if skin == 0 else "%g" % skin, len(g), mean(g, "cpu_s"),
+        mean(g, metrics[0][0]), mean(g, metrics[1][0]), mean(g, "events"), *errors, identical))
+    saarinen_points.append((dt, skin, mean(g, "cpu_s"), errors[0], errors[1], default))
+if reference:
+    md += ["", "Spread between seeds at the reference: " + ", ".join(
+        "%s %.3g" % (name, spread(reference, key)) for key, name in metrics) + "."]
+with open(os.path.join(out, "table.md"), "w") as f:
+    f.write("\n".join(md) + "\n")
+
+# Plot data: one block per scenario and setting (gnuplot index), defaults apart.
+FLOOR = 1e-9  # a zero error is drawn here on the log axis
+with open(os.path.join(out, "analytic.dat"), "w") as f, open(os.path.join(out, "defaults.dat"), "w") as d:
+    series = []
+    for r in analytic:
+        key = (r["scenario"], r["setting"])
+        if key not in series:
+            if series:
+                f.write("\n\n")
+            series.append(key)
+        f.write("%g %g\n" % (r["cpu_s"], max(r["error"], FLOOR)))
+        if r["default"]:
+            d.write("%g %g\n" % (r["cpu_s"], max(r["error"], FLOOR)))
+with open(os.path.join(out, "saarinen.dat"), "w") as f:
+    for dt, skin, cpu, e_max, e_mean, default in saarinen_points:
+        f.write("%g %g %g %g %d \"dt %g%s\"\n" % (cpu, e_max, e_mean, dt, default, dt, "" if skin == 0 else " skin %g" % skin))
+yardstick = spread(reference, metrics[0][0]) if len(reference) > 1 else float("nan")
+
+plots = ", ".join("'analytic.dat' index %d with linespoints title '%s: %s'" % (k, s, p) for k, (s, p) in enumerate(series))
+gp = """set terminal pngcairo size 1400,600 noenhanced
+set output 'runtime_error.png'
+set multiplot layout 1,2
+set logscale xy
+set xlabel 'CPU time per run [s] (one thread)'
+set ylabel 'relative error against the closed form'
+set title 'Analytic verification scenarios (zero drawn at %g)'
+set key outside right top font ',8'
+plot %s, 'defaults.dat' with points pointtype 6 pointsize 3 linecolor rgb 'black' title 'defaults'
+unset logscale y
+set logscale x
+set ylabel 'relative error of the seed mean against the reference'
+set title 'Saarinen case to L = %g m (reference dt = %g s)'
+set key inside left top
+""" % (FLOOR, plots, SPEED * until, reference_dt)
+if saarinen_points:
+    if yardstick == yardstick:  # not NaN
+        gp += "plot %g with lines dashtype 2 linecolor rgb 'gray' title 'spread of max q between seeds', \\\n" % yardstick
+    else:
+        gp += "plot \\\n"
+    gp += ("  'saarinen.dat' using 1:2 with points pointtype 7 title 'max line load', \\\n"
+           "  'saarinen.dat' using 1:3 with points pointtype 5 title 'mean line load', \\\n"
+           "  'saarinen.dat' using 1:2:6 with labels offset 1,1 font ',8' notitle, \\\n"
+           "  'saarinen.dat' using 1:($5 > 0 ? $2 : 1/0) with points pointtype 6 pointsize 3 linecolor rgb 'black' title 'default'\n")
+gp += "unset multiplot\n"
+with open(os.path.join(out, "runtime_error.gp"), "w") as f:
+    f.write(gp)
+subprocess.run(["gnuplot", "runtime_error.gp"], cwd=out, check=True)
+print("runtime-error: %s and %s" % (os.path.join(out, "table.md"), os.path.join(out, "runtime_error.png")))
