@@ -50,7 +50,7 @@ for r in analytic:
     if r["default"]:
         value = "**%s**" % value
     md.append("| %s | %s | %s | %s | %.3g | %d | %.3g | %.3g |" % (
-        r["scenario"], r["measure"], r["setting"], value, r["dt_s"], r["steps"], r["error"], r["cpu_s"]))
+        r["scenario"], r["measure"].replace("|", "\\|"), r["setting"], value, r["dt_s"], r["steps"], r["error"], r["cpu_s"]))
 
 # Saarinen: group the runs by setting (dt, skin), seeds within.
 groups = {}
