@@ -51,7 +51,7 @@ bench: build
 	@bash tests/bench/run.sh $(BUILD)/bench
 
 # The real-case benchmark scenes (checkpoints of the validation case at
-# L = 2, 5, 10 m; about 1.5 h to make, once) timed per stage on 1 and 2
+# L = 2, 5, 10 m; about 2 h to make, once) timed per stage on 1 and 2
 # threads: tests/bench/real_case.sh, results in out/real-case/.
 real-case: build
 	@BIN=$(BIN) BENCH=$(BUILD)/bench bash tests/bench/real_case.sh

@@ -9,7 +9,8 @@
 #             about an hour on a free core);
 #   L = 10 m  resumed from the validation checkpoint committed at 7f981dc
 #             (cases/saarinen2000/results/e1422-s1/run.ckpt.h5, t = 160.9 s)
-#             to t = 200 s (about half an hour).
+#             to t = 200 s (about an hour: a step costs about 10 ms of CPU
+#             time there).
 #
 #   tests/bench/real_case.sh [L ...]        default: 2 5 10
 #
@@ -29,6 +30,9 @@ L10_COMMIT=7f981dc
 L10_CHECKPOINT=cases/saarinen2000/results/e1422-s1/run.ckpt.h5
 lengths=("$@")
 [ ${#lengths[@]} -gt 0 ] || lengths=(2 5 10)
+for L in "${lengths[@]}"; do
+  case $L in 2|5|10) ;; *) echo "real_case.sh: error: no scene at L = $L m (2, 5 or 10)" >&2; exit 2 ;; esac
+done
 mkdir -p "$OUT"
 
 make_scene() {  # L -> OUT/L<L>.ckpt.h5
@@ -43,7 +47,6 @@ make_scene() {  # L -> OUT/L<L>.ckpt.h5
       git show "$L10_COMMIT:$L10_CHECKPOINT" > "$dir/start.ckpt.h5"
       "$BIN/icesim" --resume "$dir/start.ckpt.h5" -o "$dir/run.h5" --checkpoint "$dir/run.ckpt.h5" \
         --until 200 --threads 1 -q ;;
-    *) echo "real_case.sh: error: no scene at L = $L m (2, 5 or 10)" >&2; exit 2 ;;
   esac
   mv "$dir/run.ckpt.h5" "$ckpt"
   echo "real_case.sh: made $ckpt"
