@@ -7,12 +7,12 @@ paper's Figure 4 (ride-up, peak, bending failure, drop):
 The committed record (RESULTS/RUN/record.csv) gives the events (icefl, the
 report's 1 Hz low-pass); the frames come from the stretches' run files on
 this machine (WORK/RUN/stretch-K/run.h5[.partial], which are not committed).
-Of the events whose frames (from 2 s before to 2 s after) one stretch's run
-file holds, the one with the largest peak is rendered as a sequence by
-icerender (interaction-zone camera, print size, F-L inset), and four of its
-frames are copied into RESULTS/RUN/event/ with event.json (which event,
-which frames, the commands, the commit): the report shows them. Standard
-library only.
+Each event has four moments (moments()); of the events whose moments the
+kept run files hold, the one with the largest peak is drawn by icerender at
+each moment (the stored frame nearest to it; interaction camera, print
+size, F-L inset) into RESULTS/RUN/event/, with event.json (which event, the
+moments, the options, the commit): the report shows them. Standard library
+only.
 """
 import json
 import os
@@ -21,9 +21,10 @@ import subprocess
 import sys
 
 LOWPASS = 1.0  # Hz, as the report
-BEFORE = AFTER = 2.0  # s of frames around the event
+FRAME = 0.5  # s between the run files' frames (the case's output.frame_interval): a panel shows the nearest
 # The figure: four panels at print size (mm at dpi), the camera on the interaction zone.
-RENDER = ["--camera", "interaction", "--size", "80x50mm", "--dpi", "300", "--inset", "--color", "damage"]
+RENDER = ["--camera", "interaction", "--size", "80x50mm", "--dpi", "300", "--font-size", "7", "--inset",
+          "--color", "damage"]
 
 
 def fail(message):
@@ -63,6 +64,19 @@ def filtered_F(record):
         return [(float(r[it]), float(r[iF])) for r in (line.strip().split(",") for line in f) if r and r[0]]
 
 
+def moments(event, F):
+    """The four moments of an event [s]: ride-up (the load rising through
+    half its peak, the last time before the peak), the peak, the failure
+    (the load falling below half the peak, the first time after it) and
+    the drop (the event's end, the trough before the next event)."""
+    peak_t, half = event["peak"]["time"], 0.5 * event["peak"]["F"]
+    start, end = event["start"]["time"], event["end"]["time"]
+    rise = [t for t, f in F if start <= t < peak_t and f < half]
+    fall = [t for t, f in F if peak_t < t <= end and f < half]
+    return [("ride-up", rise[-1] if rise else start), ("peak", peak_t), ("failure", fall[0] if fall else end),
+            ("drop", end)]
+
+
 def main():
     if len(sys.argv) != 5:
         fail("usage: event.py RESULTS RUN WORK BIN")
@@ -81,47 +95,34 @@ def main():
     run([icefl, os.path.join(rdir, "record.csv"), "--width", str(width), "--structure", "plane", "--lowpass",
          str(LOWPASS), "--events", "-o", os.path.join(tmp, "fl.csv")])
     events = load_json(os.path.join(tmp, "fl.events.json"))
+    F = filtered_F(os.path.join(tmp, "fl.csv"))  # (as the events)
+    def holder(t):  # the kept run file with frames at t
+        return next((path for a, b, path in files if a + 0.5 * FRAME <= t <= b - 0.5 * FRAME), None)
+
     best = None
     for e in events["events"]:
-        for t0, t1, path in files:
-            if e["start"]["time"] - BEFORE >= t0 and e["end"]["time"] + AFTER <= t1:
-                if best is None or e["peak"]["F"] > best[0]["peak"]["F"]:
-                    best = (e, path)
+        m = moments(e, F)
+        if all(holder(t) for _, t in m) and (best is None or e["peak"]["F"] > best[0]["peak"]["F"]):
+            best = (e, m)
     if best is None:
-        fail("none of %s's %d events lies within a run file kept here (%s)" % (
+        fail("none of %s's %d events has its moments within the run files kept here (%s)" % (
             run_name, len(events["events"]), ", ".join("%g-%g s" % (a, b) for a, b, _ in files)))
-    event, path = best
-    one = dict(events, events=[event])
-    with open(os.path.join(tmp, "event.json"), "w") as f:
-        json.dump(one, f, indent=1)
-    frames = os.path.join(tmp, "frames")
-    render = [os.path.join(bin_dir, "icerender"), path, "-o", frames, "--events", os.path.join(tmp, "event.json"),
-              "--before", str(BEFORE), "--after", str(AFTER), "-q"] + RENDER
-    run(render)
-    drawn = load_json(os.path.join(frames, "render.json"))["frames"]
-    times = [f["time"] for f in drawn]
-    # Four moments: ride-up (the event's start), the peak, the failure (the
-    # first frame after the peak where the filtered load is below half the peak:
-    # the sheet has broken and its load is going) and the drop (the event's end).
-    F = filtered_F(os.path.join(tmp, "fl.csv"))  # (as the events)
-    peak_t, peak_F = event["peak"]["time"], event["peak"]["F"]
-    failure_t = next((t for t, f in F if t > peak_t and f < 0.5 * peak_F), event["end"]["time"])
-    moments = [("ride-up", event["start"]["time"]), ("peak", peak_t), ("failure", failure_t),
-               ("drop", event["end"]["time"])]
+    event, chosen = best
     out = os.path.join(rdir, "event")
     staged = out + ".tmp"
     shutil.rmtree(staged, ignore_errors=True)
     os.makedirs(staged)
     panels = []
-    for k, (label, t) in enumerate(moments):
-        i = min(range(len(times)), key=lambda j: abs(times[j] - t))
+    for k, (label, t) in enumerate(chosen):
         name = "%d_%s.png" % (k + 1, label)
-        shutil.copy(os.path.join(frames, "frame_%05d.png" % i), os.path.join(staged, name))
-        panels.append({"panel": name, "moment": label, "time_s": times[i], "wanted_time_s": t})
+        path = holder(t)
+        run([os.path.join(bin_dir, "icerender"), path, "-o", os.path.join(staged, name), "--time", "%.3f" % t,
+             "-q"] + RENDER)
+        panels.append({"panel": name, "moment": label, "time_s": t,
+                       "run_file": os.path.relpath(path, os.path.join(work, run_name))})
     commit = run([os.path.join(bin_dir, "icerender"), "--version"]).split("commit ")[-1].split()[0]
     meta = {"format": "ice-fdem-event-figure", "run": run_name, "event": event, "panels": panels,
-            "run_file_stretch": os.path.basename(os.path.dirname(path)), "frames_rendered": len(times),
-            "render_options": RENDER + ["--before", str(BEFORE), "--after", str(AFTER)], "icerender_commit": commit,
+            "render_options": RENDER, "frame_interval_s": FRAME, "icerender_commit": commit,
             "events_from": "icefl record.csv --lowpass %g --events" % LOWPASS}
     with open(os.path.join(staged, "event.json"), "w") as f:
         json.dump(meta, f, indent=1)
@@ -129,7 +130,7 @@ def main():
     shutil.rmtree(out, ignore_errors=True)
     os.replace(staged, out)
     print("event.py: %s: event %d (peak %.0f N at t = %.2f s, L = %.2f m) into %s" % (
-        run_name, event["index"] + 1, peak_F, peak_t, event["peak"]["L"], out))
+        run_name, event["index"] + 1, event["peak"]["F"], event["peak"]["time"], event["peak"]["L"], out))
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ void blend(Image& img, int x, int y, Rgb c, float a) {
 std::string number(double v) {
   char buf[32];
   if (v != 0 && (std::abs(v) < 1e-3 || std::abs(v) >= 1e5)) std::snprintf(buf, sizeof buf, "%.2e", std::abs(v));
+  else if (std::abs(v) >= 1e3) std::snprintf(buf, sizeof buf, "%.0f", std::abs(v));  // (%.3g would give 2.53e+03)
   else std::snprintf(buf, sizeof buf, "%.3g", std::abs(v));
   return (v < 0 && std::string(buf) != "0" ? "\u2212" : "") + std::string(buf);
 }
@@ -194,12 +195,17 @@ void draw_load_inset(Image& img, const OverlayStyle& s, const Rect& scene, const
     draw_line(img, mx, py0, mx, py1, marker, lw);
     fill_rect(img, int(mx) - r, int(my) - r, int(mx) + r + 1, int(my) + r + 1, marker);
   }
-  draw_text(img, px0 + pad, by0 + pad / 2, "F [N]", s, ink);
+  // The L unit after the L numbers when all three fit under the plot, else
+  // in the title (a narrow inset at print size).
+  const std::string unit = "L [m]";
+  const bool unit_below =
+      text_width(left, s) + text_width(right, s) + text_width(unit, s) + 4 * pad <= px1 - px0;
+  draw_text(img, px0 + pad, by0 + pad / 2, unit_below ? "F [N]" : "F [N], " + unit, s, ink);
   draw_text(img, px0 - pad / 2 - text_width(top, s), py0 - lh / 2, top, s, ink);
   draw_text(img, px0, py1 + pad / 2, left, s, ink);
-  const int lx = px1 - text_width("L [m]", s);
-  draw_text(img, lx, py1 + pad / 2, "L [m]", s, ink);
-  draw_text(img, lx - pad * 2 - text_width(right, s), py1 + pad / 2, right, s, ink);
+  const int rx = unit_below ? px1 - text_width(unit, s) - pad * 2 : px1;
+  if (unit_below) draw_text(img, px1 - text_width(unit, s), py1 + pad / 2, unit, s, ink);
+  draw_text(img, rx - text_width(right, s), py1 + pad / 2, right, s, ink);
 }
 
 int header_height(const OverlayStyle& s) { return round_px(s.px(4)) * 2 + default_font().line_height(s.em()); }
