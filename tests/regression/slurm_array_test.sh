@@ -19,7 +19,7 @@ set -euo pipefail
 
 SRC=$(cd "${1:?usage: slurm_array_test.sh SOURCE_DIR BIN_DIR}" && pwd)
 BIN=$(cd "${2:?usage: slurm_array_test.sh SOURCE_DIR BIN_DIR}" && pwd)
-UNTIL=2     # simulated seconds per run: a few seconds of wall time each
+UNTIL=3     # simulated seconds per run: a few seconds of wall time each
 LIMIT=${3:-150}
 
 fail() { echo "slurm test: FAILED: $*" >&2; exit 1; }
@@ -164,11 +164,13 @@ done
 # (icesim takes the signal once it steps: then it has a SIGUSR1 handler,
 # SigCgt bit 10 in /proc/<pid>/status; before, a background icesim ignores it.)
 task1_stepping() {
-  local p mask
-  for p in /proc/[0-9]*; do
-    tr '\0' ' ' < "$p/cmdline" 2>/dev/null | grep -q -- "-o $WORK/e60-s1/stretch-0/run.h5 " || continue
-    mask=$(sed -n 's/^SigCgt:[[:space:]]*//p' "$p/status" 2>/dev/null)
-    [ -n "$mask" ] && (( (0x$mask >> 9) & 1 )) && return 0
+  local pid line
+  # (pgrep only finds it, by its run file's unique path; builtins read the
+  # mask, as a scan forking per process is too slow on a loaded machine)
+  for pid in $(pgrep -f -- "-o $WORK/e60-s1/stretch-0/run.h5 --threads"); do
+    while read -r line; do
+      [[ $line == SigCgt:* ]] && (( (0x${line#SigCgt:$'\t'} >> 9) & 1 )) && return 0
+    done < "/proc/$pid/status" 2>/dev/null
   done
   return 1
 }
