@@ -21,8 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "ice/checkpoint.hpp"
-#include "ice/scene.hpp"
+#include "checkpoint_scene.hpp"
 #include "ice/step.hpp"
 #include "ice/workspace.hpp"
 
@@ -68,12 +67,7 @@ int main(int argc, char** argv) {
   for (int k = 2; k < argc; ++k) ranks.push_back(std::stoi(argv[k]));
   if (ranks.empty()) ranks = {4, 16, 64};
   try {
-    const CheckpointInfo info = read_checkpoint_info(path);
-    const Case c = parse_case(info.case_json, {}, ".", path + " (case)");
-    const SheetMesh mesh = case_mesh(c);
-    Model m = build_model(c, mesh);
-    m.dt = info.dt;
-    State s = read_checkpoint(path, m);
+    auto [m, s] = bench::load_checkpoint_scene(path);
     Workspace w;
     w.resize(m);
     step(m, s, w);

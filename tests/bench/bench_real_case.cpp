@@ -18,8 +18,7 @@
 #include <iostream>
 #include <string>
 
-#include "ice/checkpoint.hpp"
-#include "ice/scene.hpp"
+#include "checkpoint_scene.hpp"
 #include "ice/stage.hpp"
 #include "ice/step.hpp"
 #include "ice/workspace.hpp"
@@ -52,12 +51,7 @@ int main(int argc, char** argv) {
   const int threads = argc > 3 ? std::stoi(argv[3]) : 1;
   try {
     omp_set_num_threads(threads);
-    const CheckpointInfo info = read_checkpoint_info(path);
-    const Case c = parse_case(info.case_json, {}, ".", path + " (case)");
-    const SheetMesh mesh = case_mesh(c);
-    Model m = build_model(c, mesh);
-    m.dt = info.dt;
-    State s = read_checkpoint(path, m);
+    auto [m, s] = bench::load_checkpoint_scene(path);
     const double t0 = s.time, L0 = s.pushed_length;
     std::int64_t intact = 0;
     for (auto b : s.bond) intact += b != BondState::broken;
