@@ -86,14 +86,10 @@ def analyse(results, out, bin_dir):
         icefl(bin_dir, record, "--width", str(w), "--structure", "plane", "-o", os.path.join(o, "fl_raw.csv"), "--stats")
         st = load_json(os.path.join(o, "fl.stats.json"))
         raw = load_json(os.path.join(o, "fl_raw.stats.json"))
-        event = None
-        if os.path.exists(os.path.join(d, "event", "event.json")):  # event.py's pictures
-            event = load_json(os.path.join(d, "event", "event.json"))
-            os.makedirs(os.path.join(o, "event"), exist_ok=True)
-            for p in event["panels"]:
-                shutil.copy(os.path.join(d, "event", p["panel"]), os.path.join(o, "event", p["panel"]))
+        event_json = os.path.join(d, "event", "event.json")  # event.py's pictures
+        event = load_json(event_json) if os.path.exists(event_json) else None
         rows.append({"name": name, "elements": elements, "seed": seed, "prov": prov, "case": case, "stats": st,
-                     "raw": raw, "records": record, "event": event})
+                     "raw": raw, "records": record, "event": event, "dir": d})
     icefl(bin_dir, "envelope", *[r["records"] for r in rows], "--width", str(width), "--structure", "plane",
           "--lowpass", str(LOWPASS), "-o", os.path.join(out, "validation", "envelope.csv"),
           "--plot", os.path.join(out, "validation", "envelope.png"))
@@ -102,6 +98,19 @@ def analyse(results, out, bin_dir):
 
 def f3(v):
     return "n/a" if v is None else "%.3f" % v
+
+
+def shown_event(rows):
+    """The row whose rendered event (event.py) the report shows: the largest."""
+    with_event = [r for r in rows if r["event"]]
+    return max(with_event, key=lambda r: r["event"]["event"]["peak"]["F"]) if with_event else None
+
+
+def copy_event(row, out):
+    o = os.path.join(out, "validation", row["name"], "event")
+    os.makedirs(o, exist_ok=True)
+    for p in row["event"]["panels"]:
+        shutil.copy(os.path.join(row["dir"], "event", p["panel"]), os.path.join(o, p["panel"]))
 
 
 def report_markdown(rows, discussion):
@@ -190,18 +199,17 @@ def report_markdown(rows, discussion):
     for r in rows:
         md.append("- %s: ![%s F-L](validation/%s/fl.png)" % (r["name"], r["name"], r["name"]))
     md.append("")
-    with_event = [r for r in rows if r["event"]]
-    if with_event:
-        # The largest of the rendered events (cases/saarinen2000/event.py).
-        r = max(with_event, key=lambda r: r["event"]["event"]["peak"]["F"])
+    r = shown_event(rows)
+    if r:
         e = r["event"]["event"]
         md.append("### A peak event (the paper's Figure 4)")
         md.append("")
-        md.append("%s, peak event %d: the filtered load peaks at %.2f kN/m at t = %.1f s (L = %.2f m); the "
-                  "largest event whose frames the run files kept (`cases/saarinen2000/event.py`). Ride-up (the "
-                  "event's start), the peak, the failure (the first frame after the peak with the filtered load "
-                  "below half the peak) and the drop (the event's end); colour: beam damage, with the F-L record "
-                  "and the moment's marker in the inset." % (
+        md.append("%s, peak event %d: the filtered load peaks at %.2f kN/m at t = %.1f s (L = %.2f m); of the "
+                  "runs' events whose frames the run files on the machine that ran them kept, the largest "
+                  "(`cases/saarinen2000/event.py`). Four moments of the filtered load: ride-up (rising through "
+                  "half the peak), the peak, the failure (falling below half the peak) and the drop (the "
+                  "event's end); the stored frame nearest each (frames every 0.5 s). Colour: beam damage; the "
+                  "inset is the F-L record of the run file drawn, with the moment's marker." % (
                       r["name"], e["index"] + 1, e["peak"]["F"] / r["case"]["structures"][0]["width"] / 1000.0,
                       e["peak"]["time"], e["peak"]["L"]))
         md.append("")
@@ -288,6 +296,8 @@ def main():
             discussion = f.read()
     os.makedirs(out, exist_ok=True)
     rows = analyse(results, out, bin_dir)
+    if shown_event(rows):
+        copy_event(shown_event(rows), out)
     md = report_markdown(rows, discussion)
     write(os.path.join(out, "validation.md"), md)
     write(os.path.join(out, "validation.html"), markdown_to_html(md))
