@@ -271,6 +271,7 @@ TEST_CASE("icesim: a stopped run resumes after its folder is moved, copied or re
 struct TinyDisk {
   fs::path path;
   explicit TinyDisk(const std::string& size) : path(fs::temp_directory_path() / ("icesim_tiny_disk_" + std::to_string(getpid()))) {
+    remove_stale();
     fs::create_directories(path);
     REQUIRE(geteuid() == 0);  // mounting a tmpfs needs root (the test suite runs as root here and in CI)
     REQUIRE(std::system(("mount -t tmpfs -o size=" + size + " tmpfs " + path.string()).c_str()) == 0);
@@ -283,6 +284,18 @@ struct TinyDisk {
     fs::remove_all(path);
   }
   std::string operator/(const std::string& f) const { return (path / f).string(); }
+  // The disks of test processes that were killed (a ctest timeout skips the
+  // destructor): unmounted, so they do not pile up in /tmp.
+  static void remove_stale() {
+    const std::string prefix = "icesim_tiny_disk_";
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(prefix, 0) != 0 || fs::exists("/proc/" + name.substr(prefix.size()))) continue;
+      (void)std::system(("umount " + e.path().string() + " 2>/dev/null").c_str());
+      std::error_code ignored;
+      fs::remove_all(e.path(), ignored);
+    }
+  }
 };
 
 TEST_CASE("icesim: a full disk fails with the file and the cause, keeps what was flushed, and resumes once there is room",
