@@ -201,6 +201,9 @@ void plot_fl(const std::string& path, const FLRecord& record, const std::vector<
              const PlotOptions& options = {});
 void plot_envelope(const std::string& path, const Envelope& envelope, double width,
                    const PlotOptions& options = {});
+// Throws ice::Error unless the plot file's name gives a format the plots
+// know (before anything is written).
+void check_plot_file(const std::string& path);
 
 // What icefl does, as library calls (the app only parses arguments).
 struct FLJob {

@@ -34,9 +34,7 @@ void check_outputs(const std::string& output, const std::string& plot) {
   { AtomicPath probe(output); }
   if (!plot.empty()) {
     AtomicPath probe(plot);
-    bool known = false;
-    for (const char* e : {".png", ".svg", ".pdf", ".PNG", ".SVG", ".PDF"}) known |= ends_with(plot, e);
-    if (!known) throw Error("plot file '" + plot + "' must end in .png, .svg or .pdf");
+    check_plot_file(plot);
   }
 }
 

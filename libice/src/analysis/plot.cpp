@@ -37,6 +37,12 @@ std::string terminal_for(const std::string& path) {
   throw Error("plot file '" + path + "' must end in .png, .svg or .pdf");
 }
 
+}  // namespace
+
+void check_plot_file(const std::string& path) { (void)terminal_for(path); }
+
+namespace {
+
 struct ForceScale {
   double factor;            // divide newtons by this
   std::string unit;

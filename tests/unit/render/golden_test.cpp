@@ -20,8 +20,8 @@ using namespace ice;
 using namespace ice::render;
 
 namespace {
-Image render_tiny() {
-  auto t = test::tiny_scene();
+// The tiny scene's frame with a made-up F-L record for the inset.
+MemoryFrames tiny_frames(const test::TinyScene& t) {
   MemoryFrames src;
   src.frames = {t.frame};
   for (int i = 0; i <= 100; ++i) {
@@ -29,6 +29,12 @@ Image render_tiny() {
     src.curve.pushed_length.push_back(L);
     src.curve.force.push_back(200 * L + 80 * std::sin(12 * L) * L);
   }
+  return src;
+}
+
+Image render_tiny() {
+  auto t = test::tiny_scene();
+  MemoryFrames src = tiny_frames(t);
   RenderSpec spec;
   spec.width = 480;
   spec.height = 300;
@@ -42,13 +48,7 @@ Image render_tiny() {
 
 Image render_tiny_print() {
   auto t = test::tiny_scene();
-  MemoryFrames src;
-  src.frames = {t.frame};
-  for (int i = 0; i <= 100; ++i) {
-    double L = 0.01 * i;
-    src.curve.pushed_length.push_back(L);
-    src.curve.force.push_back(200 * L + 80 * std::sin(12 * L) * L);
-  }
+  MemoryFrames src = tiny_frames(t);
   RenderSpec spec = parse_spec(R"({"size": "60x40mm", "dpi": 200, "font_pt": 7, "camera": "interaction",
                                    "colour": "fragment", "inset": true})", "print spec");
   ResolvedSequence r = resolve_sequence(t.scene, src, spec, {{0, t.frame.time, 0}});
