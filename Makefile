@@ -1,7 +1,7 @@
 # Thin wrapper around CMake: the README's two commands.
 #   make demo   install what is missing, build, run the demo case into out/demo/
 #   make test   install what is missing, build, run every test through ctest
-# Other targets: deps, build, bench, real-case, runtime-error, asan-test, validation,
+# Other targets: deps, build, bench, real-case, cost-vs-size, runtime-error, asan-test, validation,
 # validation-report, validation-event, layers, clean.
 #   make runtime-error          run time against error: table and plot in out/runtime-error/ (hours)
 #   make runtime-error QUICK=1  the same pipeline on a tiny sweep (a minute or two), into out/runtime-error-quick/
@@ -23,7 +23,7 @@ DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev li
   libbenchmark-dev gnuplot-nox ffmpeg python3 python3-paraview slurm-wlm munge \
   libfreetype-dev fonts-dejavu-core
 
-.PHONY: all deps configure build demo test bench real-case runtime-error asan-test validation validation-report validation-event layers clean
+.PHONY: all deps configure build demo test bench real-case cost-vs-size runtime-error asan-test validation validation-report validation-event layers clean
 
 all: build
 
@@ -56,10 +56,16 @@ bench: build
 	@bash tests/bench/run.sh $(BUILD)/bench
 
 # The real-case benchmark scenes (checkpoints of the validation case at
-# L = 2, 5, 10 m; about 2 h to make, once) timed per stage on 1 and 2
-# threads: tests/bench/real_case.sh, results in out/real-case/.
+# L = 2, 7.35, 11.29 m; the first made in about 10 min, the others from the
+# repository's history) timed per stage on 1 and 2 threads, interleaved:
+# tests/bench/real_case.sh, results in out/real-case/.
 real-case: build
 	@BIN=$(BIN) BENCH=$(BUILD)/bench bash tests/bench/real_case.sh
+
+# Cost against size: the validation case at 1 422, 3 500 and 9 000 elements
+# from t = 0 to 2 s on 1 and 2 threads (tests/bench/cost_vs_size.sh, out/cost-vs-size/).
+cost-vs-size: build
+	@BIN=$(BIN) bash tests/bench/cost_vs_size.sh
 
 # Run time against error (tests/bench/runtime_error.sh, docs/performance.md):
 # the analytic cases and the Saarinen case to L = 2 m on three seeds at a

@@ -1,9 +1,14 @@
 // The validation case itself as a benchmark scene: a checkpoint of a
-// Saarinen run (at L = 2, 5 or 10 m: tests/bench/real_case.sh makes them)
+// Saarinen run (at L = 2, 7.35 or 11.29 m: tests/bench/real_case.sh makes them)
 // stepped on for a while, timed per stage, with the contact counts per step.
 //
-//   bench_real_case CHECKPOINT [STEPS] [THREADS]     (defaults 5000, 1)
+//   bench_real_case CHECKPOINT [STEPS] [THREADS] [DT]     (defaults 5000, 1, the run's dt)
 //
+// DT [s] steps the scene at another time step than its run's (a stability
+// probe: the velocities are taken as they are, half a step of the old dt
+// behind); the counts say whether contact pairs chattered (the watch of
+// docs/theory.md, "Time step") and how much the energy ledger's residual
+// moved over the steps.
 // Prints one JSON object: the scene (t, L, bodies, intact beams), steps/s,
 // ms/step, the share of each stage in the wall time, and per step the
 // candidates, sphere and plane rejects, clipped and touching pairs. The
@@ -16,6 +21,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "checkpoint_scene.hpp"
@@ -42,8 +48,8 @@ std::uint64_t checksum(const State& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 4) {
-    std::cerr << "usage: bench_real_case CHECKPOINT [STEPS] [THREADS]\n";
+  if (argc < 2 || argc > 5) {
+    std::cerr << "usage: bench_real_case CHECKPOINT [STEPS] [THREADS] [DT]\n";
     return 2;
   }
   const std::string path = argv[1];
@@ -52,6 +58,11 @@ int main(int argc, char** argv) {
   try {
     omp_set_num_threads(threads);
     auto [m, s] = bench::load_checkpoint_scene(path);
+    if (argc > 4) {
+      const double dt = std::stod(argv[4]);
+      if (!(dt > 0.0)) throw std::invalid_argument("DT must be positive");
+      m.dt = dt;
+    }
     const double t0 = s.time, L0 = s.pushed_length;
     std::int64_t intact = 0;
     for (auto b : s.bond) intact += b != BondState::broken;
@@ -61,6 +72,8 @@ int main(int argc, char** argv) {
     w.profile = true;
     w.stage_seconds.fill(0.0);
     const ContactWorkspace before = w.contact;
+    w.contact.most_chattering_pairs = 0;
+    const double residual_before = s.energy.residual;
     std::int64_t candidates = 0;
     const auto start = std::chrono::steady_clock::now();
     for (long k = 0; k < steps; ++k) {
@@ -73,8 +86,10 @@ int main(int argc, char** argv) {
     for (double t : w.stage_seconds) total += t;
     std::printf("{\"checkpoint\": \"%s\", \"t_s\": %.4f, \"L_m\": %.4f, \"bodies\": %d, \"beams\": %d, \"unbroken_beams\": %lld,\n",
                 path.c_str(), t0, L0, m.body_count(), m.beam_count(), static_cast<long long>(intact));
-    std::printf(" \"threads\": %d, \"steps\": %ld, \"steps_per_s\": %.1f, \"ms_per_step\": %.4f,\n", threads, steps,
-                n / wall, 1e3 * wall / n);
+    std::printf(" \"threads\": %d, \"dt_s\": %.6g, \"steps\": %ld, \"steps_per_s\": %.1f, \"ms_per_step\": %.4f,\n", threads,
+                m.dt, steps, n / wall, 1e3 * wall / n);
+    std::printf(" \"most_chattering_pairs\": %lld, \"energy_residual_change_J\": %.6g,\n",
+                static_cast<long long>(w.contact.most_chattering_pairs), s.energy.residual - residual_before);
     std::printf(" \"per_step\": {\"candidates\": %.1f, \"sphere_rejects\": %.1f, \"plane_rejects\": %.1f, \"clipped\": %.1f, "
                 "\"touching\": %.1f, \"rebuilds\": %.4f},\n",
                 candidates / n, (w.contact.sphere_rejects - before.sphere_rejects) / n,
