@@ -3,8 +3,8 @@
 # (cases/saarinen2000/case.json, dt = 1e-4 s) meshed at several element
 # counts and run from t = 0 over a short horizon (the sheet reaching the plane
 # and starting to ride up), on one and two threads. Per run: icesim's own
-# summary (steps/s over the stepping, share of each stage); per size: the
-# cost per step and per element-step; across sizes: the exponent p of
+# summary (steps/s over the stepping, output included; share of each
+# stage); per size: the cost per step and per element-step (wall time); across sizes: the exponent p of
 # cost per step ~ elements^p (least squares in log-log).
 #
 #   tests/bench/cost_vs_size.sh [ELEMENTS ...]      default: 1422 3500 9000
@@ -24,6 +24,9 @@ sizes=("$@")
 for n in "${sizes[@]}"; do
   [[ $n =~ ^[0-9]+$ ]] || { echo "cost_vs_size.sh: error: element count must be a whole number, not '$n'" >&2; exit 2; }
 done
+for t in $THREADS; do
+  [[ $t =~ ^[1-9][0-9]*$ ]] || { echo "cost_vs_size.sh: error: THREADS must be whole numbers, not '$t'" >&2; exit 2; }
+done
 [ -x "$BIN/icesim" ] || { echo "cost_vs_size.sh: error: no icesim in '$BIN' (make build)" >&2; exit 2; }
 mkdir -p "$OUT"
 
@@ -32,30 +35,39 @@ for n in "${sizes[@]}"; do
     dir="$OUT/e$n-t$t"
     rm -rf "$dir" && mkdir -p "$dir"
     # (progress lines go to stderr; the last one has the steps/s of the stepping)
-    "$BIN/icesim" "$CASE" --set mesh.elements="$n" --until "$UNTIL" --threads "$t" -o "$dir/run.h5" \
-      > "$dir/summary.txt" 2> "$dir/progress.txt"
-    { tail -n 1 "$dir/progress.txt"; cat "$dir/summary.txt"; } > "$OUT/e$n-t$t.log"
+    rm -f "$OUT/e$n-t$t.log"
+    if ! "$BIN/icesim" "$CASE" --set mesh.elements="$n" --until "$UNTIL" --threads "$t" -o "$dir/run.h5" \
+      > "$dir/summary.txt" 2> "$dir/progress.txt"; then
+      echo "cost_vs_size.sh: error: icesim failed (e$n, $t threads): $(tail -n 1 "$dir/progress.txt")" >&2
+      rm -rf "$dir"
+      exit 1
+    fi
+    { tail -n 1 "$dir/progress.txt"; cat "$dir/summary.txt"; } > "$OUT/e$n-t$t.log.tmp"
+    mv "$OUT/e$n-t$t.log.tmp" "$OUT/e$n-t$t.log"
     rm -rf "$dir"
     echo "cost_vs_size.sh: e$n, $t threads: $(head -n 1 "$OUT/e$n-t$t.log")"
   done
 done
 
-python3 - "$OUT" "$UNTIL" "${sizes[@]}" <<'EOF'
-import glob, math, re, sys
-out, until, sizes = sys.argv[1], float(sys.argv[2]), [int(s) for s in sys.argv[3:]]
+python3 - "$OUT" "$UNTIL" "$THREADS" "${sizes[@]}" <<'EOF'
+import math, re, sys
+out, until, threads = sys.argv[1], float(sys.argv[2]), [int(t) for t in sys.argv[3].split()]
+sizes = [int(s) for s in sys.argv[4:]]
 rows, cost = [], {}
 for n in sizes:
-    for path in sorted(glob.glob(f"{out}/e{n}-t*.log")):
-        t = int(re.search(r"-t(\d+)\.log$", path).group(1))
+    for t in threads:
+        path = f"{out}/e{n}-t{t}.log"
         text = open(path).read()
-        rate = float(re.search(r"([0-9.]+) steps/s", text).group(1))
-        stages = re.search(r"stage time: (.*)", text).group(1)
+        rate, stages = re.search(r"([0-9.]+) steps/s", text), re.search(r"stage time: (.*)", text)
+        if not rate or not stages or not float(rate.group(1)) > 0:
+            sys.exit(f"cost_vs_size.sh: error: no steps/s or stage times in {path}")
+        rate, stages = float(rate.group(1)), stages.group(1)
         ms = 1e3 / rate
         cost.setdefault(t, {})[n] = ms
         rows.append((n, t, rate, ms, 1e9 / (rate * n), stages))
 with open(f"{out}/table.md", "w") as f:
     f.write(f"Saarinen case from t = 0 to {until:g} s, dt = 1e-4 s (icesim's steps/s over the stepping)\n\n")
-    f.write("| elements | threads | steps/s | ms per step | ns per element-step | stage shares |\n|---:|---:|---:|---:|---:|---|\n")
+    f.write("| elements | threads | steps/s | ms per step | wall ns per element-step | stage shares |\n|---:|---:|---:|---:|---:|---|\n")
     for n, t, rate, ms, ns, stages in rows:
         f.write(f"| {n} | {t} | {rate:.0f} | {ms:.3f} | {ns:.0f} | {stages} |\n")
     f.write("\n")

@@ -36,18 +36,30 @@ lengths=("$@")
 for L in "${lengths[@]}"; do
   case $L in 2|7|11) ;; *) echo "real_case.sh: error: no scene at L = $L m (2, 7 or 11)" >&2; exit 2 ;; esac
 done
+whole() { [[ $2 =~ ^[1-9][0-9]*$ ]] || { echo "real_case.sh: error: $1 must be a positive whole number, not '$2'" >&2; exit 2; }; }
+whole STEPS "$STEPS"
+whole ROUNDS "$ROUNDS"
+for n in $THREADS; do whole THREADS "$n"; done
 mkdir -p "$OUT"
+
+committed_checkpoint() {  # COMMIT FILE: e1422-s1's checkpoint as committed at COMMIT
+  git cat-file blob "$1:$CHECKPOINT" > "$2" 2> /dev/null || {
+    rm -f "$2"
+    echo "real_case.sh: error: cannot read $CHECKPOINT at commit $1 (the scene needs the repository's history)" >&2
+    exit 1
+  }
+}
 
 make_scene() {  # L -> OUT/L<L>.ckpt.h5
   local L=$1 dir="$OUT/L$1"
   local ckpt="$OUT/L$L.ckpt.h5"
   [ -f "$ckpt" ] && return 0
-  mkdir -p "$dir"
   case $L in
-    2) "$BIN/icesim" "$CASE" -o "$dir/run.h5" --until 40 --threads 1 -q
+    2) mkdir -p "$dir"
+       "$BIN/icesim" "$CASE" -o "$dir/run.h5" --until 40 --threads 1 -q
        mv "$dir/run.ckpt.h5" "$ckpt.tmp" ;;
-    7) git show "acdf0d9:$CHECKPOINT" > "$ckpt.tmp" ;;
-    11) git show "e471cb8:$CHECKPOINT" > "$ckpt.tmp" ;;
+    7) committed_checkpoint acdf0d9 "$ckpt.tmp" ;;
+    11) committed_checkpoint e471cb8 "$ckpt.tmp" ;;
   esac
   mv "$ckpt.tmp" "$ckpt"
   rm -rf "$dir"
@@ -56,10 +68,12 @@ make_scene() {  # L -> OUT/L<L>.ckpt.h5
 
 for L in "${lengths[@]}"; do make_scene "$L"; done
 [ -n "${MAKE_ONLY:-}" ] && exit 0
+rm -f "$OUT"/L*-t*-r*.json  # (rounds of an earlier call would mix with these)
 for r in $(seq "$ROUNDS"); do
   for L in "${lengths[@]}"; do
     for n in $THREADS; do
-      "$BENCH/bench_real_case" "$OUT/L$L.ckpt.h5" "$STEPS" "$n" > "$OUT/L$L-t$n-r$r.json"
+      "$BENCH/bench_real_case" "$OUT/L$L.ckpt.h5" "$STEPS" "$n" > "$OUT/L$L-t$n-r$r.json.tmp"
+      mv "$OUT/L$L-t$n-r$r.json.tmp" "$OUT/L$L-t$n-r$r.json"
     done
   done
   echo "real_case.sh: round $r of $ROUNDS done"
