@@ -283,12 +283,14 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
 }  // namespace
 
 // The active slots per body, in candidate order (ContactWorkspace::body_pairs).
+// After the narrow loop every candidate's slot_active is exact (each was
+// either forgotten or made active), so the large slots are not read here.
 void index_active_pairs(const Model& m, ContactWorkspace& cw) {
   const int n = m.body_count();
   cw.body_pair_start.assign(n + 1, 0);
   const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
   for (std::int64_t k = 0; k < ncand; ++k) {
-    if (!cw.slot_active[k] || !cw.slot[k].active) continue;
+    if (!cw.slot_active[k]) continue;
     const ContactCandidate& cd = cw.candidates[k];
     if (cd.a >= n || cd.b >= n) continue;
     ++cw.body_pair_start[cd.a + 1];
@@ -299,7 +301,7 @@ void index_active_pairs(const Model& m, ContactWorkspace& cw) {
   std::vector<std::int32_t>& next = cw.body_pair_fill;
   next.assign(cw.body_pair_start.begin(), cw.body_pair_start.end() - 1);
   for (std::int64_t k = 0; k < ncand; ++k) {
-    if (!cw.slot_active[k] || !cw.slot[k].active) continue;
+    if (!cw.slot_active[k]) continue;
     const ContactCandidate& cd = cw.candidates[k];
     if (cd.a >= n || cd.b >= n) continue;
     cw.body_pairs[next[cd.a]++] = k;
