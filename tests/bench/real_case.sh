@@ -9,7 +9,7 @@
 #               committed at acdf0d9 (git show; no simulation);
 #   L = 11.29 m its checkpoint at t = 225.8 s, committed at e471cb8.
 # The three phases of a run: a sheet just starting to fail, rubble piling up
-# on the plane, a large pile (touching pairs 468, 2 036, 3 169 per step).
+# on the plane, a large pile (touching pairs 470, 2 036, 3 169 per step).
 #
 #   tests/bench/real_case.sh [L ...]        default: 2 7 11
 #
