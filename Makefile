@@ -69,7 +69,8 @@ cost-vs-size: build
 
 # Run time against error (tests/bench/runtime_error.sh, docs/performance.md):
 # the analytic cases and the Saarinen case to L = 2 m on three seeds at a
-# sweep of time step, element size and skin. QUICK=1: a tiny sweep.
+# sweep of time step, element size and skin; the Saarinen runs are kept in
+# cases/saarinen2000/runtime-error/ (committed: the sweep resumes). QUICK=1: a tiny sweep.
 QUICK ?=
 runtime-error: build
 	@QUICK=$(QUICK) BIN=$(BIN) BENCH=$(BUILD)/bench bash tests/bench/runtime_error.sh

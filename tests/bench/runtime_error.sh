@@ -16,8 +16,12 @@
 # (out/runtime-error; out/runtime-error-quick with QUICK=1), UNTIL (the
 # Saarinen horizon [s]: 40, L = 2 m), SEEDS ("1 2 3"), DTS (time steps [s];
 # the first is the reference: "5e-5 1e-4 1.3e-4 1.5e-4"), SKINS (contact.skin
-# [m] at the case's time step; 0 is the derived default: "0 0.01 0.06").
-# Saarinen runs already in OUT are reused, so an interrupted sweep continues.
+# [m] at the case's time step; 0 is the derived default: "0 0.01 0.06"),
+# RUNS (the Saarinen runs' folder: cases/saarinen2000/runtime-error, which is
+# committed, so an interrupted sweep continues from a clone on any machine;
+# OUT/saarinen with QUICK=1). A run already in RUNS is reused. Each run keeps
+# result.json: icefl's statistics, the CPU time, the SHA-256 of its F-L
+# record (fl.csv, not kept), the commit and the machine that ran it.
 set -euo pipefail
 BIN=${BIN:-build/release/bin}
 BENCH=${BENCH:-build/release/bench}
@@ -25,6 +29,7 @@ CASE=cases/saarinen2000/case.json
 CASE_DT=1e-4  # the case's time.dt
 if [ -n "${QUICK:-}" ]; then
   OUT=${OUT:-out/runtime-error-quick}
+  RUNS=${RUNS:-$OUT/saarinen}
   UNTIL=${UNTIL:-0.5}
   SEEDS=${SEEDS:-1 2}
   DTS=${DTS:-5e-5 1e-4}
@@ -32,39 +37,54 @@ if [ -n "${QUICK:-}" ]; then
   QUICK_FLAG=--quick
 else
   OUT=${OUT:-out/runtime-error}
+  RUNS=${RUNS:-cases/saarinen2000/runtime-error}
   UNTIL=${UNTIL:-40}
   SEEDS=${SEEDS:-1 2 3}
   DTS=${DTS:-5e-5 1e-4 1.3e-4 1.5e-4}
   SKINS=${SKINS:-0 0.01 0.06}
   QUICK_FLAG=
 fi
-mkdir -p "$OUT/saarinen"
+mkdir -p "$OUT" "$RUNS"
 
 echo "runtime-error: analytic scenarios -> $OUT/analytic.jsonl"
 "$BENCH/bench_runtime_error" $QUICK_FLAG | tee "$OUT/analytic.jsonl.partial"
 mv "$OUT/analytic.jsonl.partial" "$OUT/analytic.jsonl"
 
-# One Saarinen run: seed, dt, skin -> a JSON line (its CPU time and icefl's statistics).
+# The commit the binaries were built from ("+changes": from a modified tree).
+COMMIT=$("$BIN/icesim" --version | sed -n 's/.*commit \([^ ]*\).*/\1/p')
+MACHINE="$(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1)"
+
+# One Saarinen run: seed, dt, skin -> a JSON line (its CPU time and icefl's
+# statistics). Made in OUT/scratch, its result.json moved into RUNS when complete.
 saarinen_run() {
   local seed=$1 dt=$2 skin=$3
-  local dir="$OUT/saarinen/dt$dt-skin$skin-s$seed"
+  local dir="$RUNS/until$UNTIL-dt$dt-skin$skin-s$seed"
   if [ ! -f "$dir/result.json" ]; then
+    local final=$dir load
+    dir="$OUT/scratch/dt$dt-skin$skin-s$seed"
     rm -rf "$dir" && mkdir -p "$dir"
+    load=$(cut -d ' ' -f 1 /proc/loadavg)
     /usr/bin/time -f '%U %S' -o "$dir/time.txt" \
       "$BIN/icesim" "$CASE" -o "$dir/run.h5" --until "$UNTIL" --threads 1 -q \
       --set "mesh.seed=$seed" --set "time.dt=$dt" --set "contact.skin=$skin" --set output.checkpoint_interval=1e9
     "$BIN/icefl" "$dir/run.h5" -o "$dir/fl.csv" --stats --events > "$dir/icefl.log"
-    python3 - "$dir" "$seed" "$dt" "$skin" <<'EOF'
-import json, sys
+    python3 - "$dir" "$seed" "$dt" "$skin" "$COMMIT" "$MACHINE" "$load" "$(cut -d ' ' -f 1 /proc/loadavg)" <<'EOF'
+import hashlib, json, sys
 d, seed, dt, skin = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
 user, system = map(float, open(d + "/time.txt").read().split()[-2:])
 st = json.load(open(d + "/fl.stats.json"))
+with open(d + "/fl.csv", "rb") as f:
+    record = hashlib.sha256(f.read()).hexdigest()
 json.dump({"seed": seed, "dt_s": dt, "skin_m": skin, "cpu_s": user + system,
            "max_line_load_kN_per_m": st["max_line_load_kN_per_m"],
            "mean_line_load_kN_per_m": st["mean_line_load_kN_per_m"],
-           "events": st["events"], "L_end_m": st["L_end_m"]}, open(d + "/result.json", "w"))
+           "events": st["events"], "L_end_m": st["L_end_m"], "record_sha256": record,
+           "commit": sys.argv[5], "machine": sys.argv[6],
+           "load_average_start_end": [float(sys.argv[7]), float(sys.argv[8])]},
+          open(d + "/result.json", "w"))
 EOF
-    rm -f "$dir/run.h5" "$dir/run.xdmf" "$dir/run.ckpt.h5"  # the record is in fl.csv
+    mkdir -p "$final" && mv "$dir/result.json" "$final/" && rm -rf "$dir"
+    dir=$final
   fi
   cat "$dir/result.json"; echo
 }
@@ -81,4 +101,4 @@ done
 mv "$OUT/saarinen.jsonl.partial" "$OUT/saarinen.jsonl"
 cat "$OUT/saarinen.jsonl"
 
-python3 tests/bench/runtime_error_table.py "$OUT" "${DTS%% *}" "$CASE_DT" "$UNTIL"
+python3 tests/bench/runtime_error_table.py "$OUT" "$RUNS" "${DTS%% *}" "$CASE_DT" "$UNTIL"

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Table and plot of run time against error (tests/bench/runtime_error.sh).
 
-  runtime_error_table.py OUT REFERENCE_DT CASE_DT UNTIL
+  runtime_error_table.py OUT RUNS REFERENCE_DT CASE_DT UNTIL
 
-Reads OUT/analytic.jsonl (bench_runtime_error) and OUT/saarinen.jsonl (one
-line per Saarinen run); writes OUT/table.md and OUT/runtime_error.png
+Reads OUT/analytic.jsonl (bench_runtime_error), OUT/saarinen.jsonl (one
+line per Saarinen run) and the runs' RUNS/*/result.json; writes OUT/table.md and OUT/runtime_error.png
 (gnuplot): relative error against CPU time, the defaults marked. For the
 Saarinen case the error of a setting is the difference of its seed mean from
 the reference's seed mean (finest time step, default skin), relative to the
@@ -12,14 +12,14 @@ reference; the yardstick is the reference's spread between seeds (sample
 standard deviation over the mean).
 """
 import glob
-import hashlib
 import json
 import os
 import statistics
 import subprocess
 import sys
 
-out, reference_dt, case_dt, until = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+out, runs_dir = sys.argv[1], sys.argv[2]
+reference_dt, case_dt, until = float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
 SPEED = 0.05  # the case's drive.speed [m/s]: L = speed x t
 
 
@@ -30,14 +30,13 @@ def lines(path):
 
 analytic = lines(os.path.join(out, "analytic.jsonl"))
 runs = lines(os.path.join(out, "saarinen.jsonl"))
-# Each run's F-L record (fl.csv beside its result.json), hashed: a setting
-# that only saves work (the skin) must leave the record byte for byte.
+# Each run's F-L record by its hash (result.json): a setting that only saves
+# work (the skin) must leave the record byte for byte.
 records = {}
-for path in glob.glob(os.path.join(out, "saarinen", "*", "result.json")):
+for path in glob.glob(os.path.join(runs_dir, "*", "result.json")):
     with open(path) as f:
         r = json.load(f)
-    with open(os.path.join(os.path.dirname(path), "fl.csv"), "rb") as f:
-        records[(r["seed"], r["dt_s"], r["skin_m"])] = hashlib.sha256(f.read()).hexdigest()
+    records[(r["seed"], r["dt_s"], r["skin_m"])] = r["record_sha256"]
 
 md = ["# Run time against error", "",
       "Made by `tests/bench/runtime_error.sh` (`make runtime-error`); CPU time of one thread per run. "
