@@ -122,8 +122,8 @@ struct ContactWorkspace {
   // Contact damping at the step's time level (contact/damping.cpp): per body.
   std::vector<Vec3> force_without_contacts, torque_without_contacts;  // gathered forces before the contacts
   std::vector<Vec3> mid_velocity, mid_angular_velocity;  // the mid-step velocity estimate [m/s], [rad/s]
-  std::vector<Eigen::Matrix<double, 6, 6>> body_damping; // D = M + dt/2 sum c g g^T (lower half)
-  std::vector<std::uint8_t> damped_body;                 // has a damped contact this step
+  std::vector<std::uint8_t> damped_body;                 // has a damped contact this step (its
+                                                         // D = M + dt/2 sum c g g^T is solved)
   // Counters (diagnostics and benchmarks).
   std::int64_t rebuilds = 0;
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;

@@ -21,8 +21,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
+#include "contact/body_damping.hpp"
 #include "contact/contact.hpp"
 #include "ice/workspace.hpp"
 #include "util/parallel.hpp"
@@ -30,8 +29,6 @@
 namespace ice {
 
 namespace {
-
-using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // Velocity at a point of body i (arm from its centroid) from its mid velocities.
 Vec3 point_velocity(const ContactWorkspace& cw, int i, const Vec3& arm) {
@@ -46,7 +43,6 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
   const double dt = m.dt;
   cw.mid_velocity.resize(n);
   cw.mid_angular_velocity.resize(n);
-  cw.body_damping.resize(n);
   cw.damped_body.assign(n, 0);
   const ContactCoefficients& c = cw.coeff;
   const bool indexed = cw.body_pair_start.size() == static_cast<std::size_t>(n) + 1;
@@ -58,7 +54,7 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
       continue;
     }
     // The body's own share of its pairs' dashpots, in candidate order.
-    Eigen::Matrix<double, 6, 6>& D = cw.body_damping[i];
+    BodyDamping D;
     const int first = indexed ? cw.body_pair_start[i] : 0, last = indexed ? cw.body_pair_start[i + 1] : 0;
     for (int e = first; e < last; ++e) {
       const std::int64_t k = cw.body_pairs[e];
@@ -67,13 +63,14 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
       const int a = cw.candidates[k].a, b = cw.candidates[k].b;
       const double cn = normal_damping_coefficient(c, slot.overlap.area, pair_reduced_mass(m, a, b));
       const Vec3 normal = slot.overlap.area_vector_a / slot.overlap.area;
-      Vec6 g;
-      g << normal, (i == a ? slot.arm_a : slot.arm_b).cross(normal);  // (the sign of g drops out of g g^T)
+      const Vec3 moment_arm = (i == a ? slot.arm_a : slot.arm_b).cross(normal);
+      const double g[6] = {normal.x(), normal.y(), normal.z(), moment_arm.x(), moment_arm.y(), moment_arm.z()};
+      // (the sign of g drops out of g g^T)
       if (!cw.damped_body[i]) {
-        D.setZero();
+        D.set_zero();
         cw.damped_body[i] = 1;
       }
-      D.selfadjointView<Eigen::Lower>().rankUpdate(g, 0.5 * dt * cn);
+      D.add_outer(g, 0.5 * dt * cn);
     }
     const Mat3& R = w.rotation[i];  // (the drive stage's; contact_pipeline makes its own)
     if (!cw.damped_body[i]) {
@@ -82,13 +79,18 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
           s.angular_velocity[i] + 0.5 * dt * (R * (m.inv_inertia[i] * (R.transpose() * w.torque[i])));
       continue;
     }
-    D.topLeftCorner<3, 3>().diagonal().array() += m.mass[i];
-    D.bottomRightCorner<3, 3>() += R * m.inertia[i] * R.transpose();  // (only its lower half is read)
-    Vec6 f;
-    f << w.force[i], w.torque[i];
-    const Vec6 du = D.selfadjointView<Eigen::Lower>().llt().solve(0.5 * dt * f);
-    cw.mid_velocity[i] = s.velocity[i] + du.head<3>();
-    cw.mid_angular_velocity[i] = s.angular_velocity[i] + du.tail<3>();
+    const Mat3 inertia = R * m.inertia[i] * R.transpose();
+    for (int r = 0; r < 3; ++r) {
+      D.at(r, r) += m.mass[i];
+      for (int c = 0; c <= r; ++c) D.at(3 + r, 3 + c) += inertia(r, c);
+    }
+    const double half_dt = 0.5 * dt;
+    const double f[6] = {half_dt * w.force[i].x(),  half_dt * w.force[i].y(),  half_dt * w.force[i].z(),
+                         half_dt * w.torque[i].x(), half_dt * w.torque[i].y(), half_dt * w.torque[i].z()};
+    double du[6];
+    solve_body_damping(D, f, du);
+    cw.mid_velocity[i] = s.velocity[i] + Vec3(du[0], du[1], du[2]);
+    cw.mid_angular_velocity[i] = s.angular_velocity[i] + Vec3(du[3], du[4], du[5]);
   }
 }
 
