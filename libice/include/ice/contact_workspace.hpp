@@ -118,6 +118,16 @@ struct ContactWorkspace {
   std::vector<std::int32_t> body_pair_start;
   std::vector<std::int64_t> body_pairs;
   std::vector<std::int32_t> body_pair_fill;  // (scratch of the index)
+  // The active candidates in candidate order (made with the index): the
+  // passes that end in sums over pairs (histories, stored energy, the
+  // ledger) run over this list in parallel and add serially, in this order,
+  // from the per-pair scratch below.
+  std::vector<std::int64_t> active_pairs;
+  struct PairEnergy {
+    double stored, damping, plastic, friction;  // [J]
+    bool plastic_step;
+  };
+  std::vector<PairEnergy> pair_energy;  // per active pair
   bool energy_pending = false;               // slots' dissipation not yet booked in the ledger
   // Contact damping at the step's time level (contact/damping.cpp): per body.
   std::vector<Vec3> force_without_contacts, torque_without_contacts;  // gathered forces before the contacts

@@ -106,36 +106,42 @@ bool watch_chatter(ContactSlot& slot) {
 }
 
 // The pair histories, loads on structures and the stored contact energy
-// from the final forces, in candidate order.
-void store_pairs_and_structure_loads(const Model& m, State& s, const ContactWorkspace& cw) {
+// from the final forces, in candidate order (ContactWorkspace::active_pairs).
+void store_pairs_and_structure_loads(const Model& m, State& s, ContactWorkspace& cw) {
   const std::size_t nstruct = m.structures.size();
   s.structure_force.assign(nstruct, Vec3::Zero());
   s.structure_moment.assign(nstruct, Vec3::Zero());
   const int n = m.body_count();
-  const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
-  // History, loads on structures and energy terms, in candidate order.
-  s.contacts.clear();
+  const std::int64_t nactive = static_cast<std::int64_t>(cw.active_pairs.size());
+  // The histories and stored energies copied in parallel, summed and loaded
+  // onto the structures serially (the few pairs with a structure body).
+  s.contacts.resize(nactive);
+  cw.pair_energy.resize(nactive);
+#pragma omp parallel for schedule(static) if (nactive > parallel_pair_threshold)
+  for (std::int64_t r = 0; r < nactive; ++r) {
+    const ContactSlot& slot = cw.slot[cw.active_pairs[r]];
+    s.contacts[r] = slot.history;
+    cw.pair_energy[r].stored = slot.result.stored;
+  }
   double stored = 0.0;
-  const bool have_structure_of = m.structure_of.size() == static_cast<std::size_t>(n);
-  for (std::int64_t k = 0; k < ncand; ++k) {
-    if (!cw.slot_active[k]) continue;
+  for (std::int64_t r = 0; r < nactive; ++r) stored += cw.pair_energy[r].stored;
+  s.energy.contact_elastic = stored;
+  if (m.structure_of.size() != static_cast<std::size_t>(n)) return;
+  for (const std::int64_t k : cw.active_pairs) {
+    const ContactCandidate& cd = cw.candidates[k];
+    const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
+    const bool on_a = sa >= 0 && sa < static_cast<int>(nstruct), on_b = sb >= 0 && sb < static_cast<int>(nstruct);
+    if (!on_a && !on_b) continue;
     const ContactSlot& slot = cw.slot[k];
-    s.contacts.push_back(slot.history);
-    stored += slot.result.stored;
-    if (have_structure_of) {
-      const ContactCandidate& cd = cw.candidates[k];
-      const int sa = m.structure_of[cd.a], sb = m.structure_of[cd.b];
-      if (sa >= 0 && sa < static_cast<int>(nstruct)) {
-        s.structure_force[sa] -= slot.force_b;
-        s.structure_moment[sa] += slot.point.cross(-slot.force_b);
-      }
-      if (sb >= 0 && sb < static_cast<int>(nstruct)) {
-        s.structure_force[sb] += slot.force_b;
-        s.structure_moment[sb] += slot.point.cross(slot.force_b);
-      }
+    if (on_a) {
+      s.structure_force[sa] -= slot.force_b;
+      s.structure_moment[sa] += slot.point.cross(-slot.force_b);
+    }
+    if (on_b) {
+      s.structure_force[sb] += slot.force_b;
+      s.structure_moment[sb] += slot.point.cross(slot.force_b);
     }
   }
-  s.energy.contact_elastic = stored;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 // mismatch between f_el (-v_n) dt and dE_el is integration error and stays
 // in the residual.
 #include "contact/contact.hpp"
+#include "util/parallel.hpp"
 
 namespace ice {
 
@@ -19,22 +20,34 @@ void book_contact_energy(const Model& m, State& s, ContactWorkspace& cw, const s
   cw.energy_pending = false;
   const std::size_t nb = std::min(velocity.size(), angular_velocity.size());
   const double dt = m.dt;
-  double damping = 0.0, plastic = 0.0, friction = 0.0;
-  const bool compact = cw.slot_active.size() == cw.slot.size();
-  for (std::size_t k = 0; k < cw.candidates.size() && k < cw.slot.size(); ++k) {
-    if (compact && !cw.slot_active[k]) continue;  // (1 = maybe active: the slot says)
+  // (the pairs made active by the contact_forces call that left the energy
+  // pending: per pair in parallel, summed in candidate order)
+  const std::int64_t nactive = static_cast<std::int64_t>(cw.active_pairs.size());
+  cw.pair_energy.resize(nactive);
+#pragma omp parallel for schedule(static) if (nactive > parallel_pair_threshold)
+  for (std::int64_t i = 0; i < nactive; ++i) {
+    const std::int64_t k = cw.active_pairs[i];
     const ContactSlot& slot = cw.slot[k];
-    if (!slot.active) continue;
+    ContactWorkspace::PairEnergy& e = cw.pair_energy[i];
+    e.damping = e.plastic = e.friction = 0.0;
+    e.plastic_step = false;
     const std::size_t a = cw.candidates[k].a, b = cw.candidates[k].b;
-    if (a >= nb || b >= nb) continue;
+    if (!slot.active || a >= nb || b >= nb) continue;
     Vec3 vrel = (velocity[b] + angular_velocity[b].cross(slot.arm_b)) - (velocity[a] + angular_velocity[a].cross(slot.arm_a));
     if (!velocities_are_mid) vrel = 0.5 * (vrel + slot.relative_velocity);
     const PairForce& r = slot.result;
     const double vn = vrel.dot(r.normal_dir);
     const Vec3 vt = vrel - vn * r.normal_dir;
-    damping += (r.normal - r.elastic) * (-vn) * dt - r.tangential_damping.dot(vt) * dt;
-    if (r.plastic_step) plastic += r.elastic * (-vn) * dt - r.elastic_energy_change;
-    friction += -(r.tangential - r.tangential_damping).dot(vt) * dt - r.spring_energy_change;
+    e.damping = (r.normal - r.elastic) * (-vn) * dt - r.tangential_damping.dot(vt) * dt;
+    e.plastic_step = r.plastic_step;
+    if (r.plastic_step) e.plastic = r.elastic * (-vn) * dt - r.elastic_energy_change;
+    e.friction = -(r.tangential - r.tangential_damping).dot(vt) * dt - r.spring_energy_change;
+  }
+  double damping = 0.0, plastic = 0.0, friction = 0.0;
+  for (const ContactWorkspace::PairEnergy& e : cw.pair_energy) {
+    damping += e.damping;
+    if (e.plastic_step) plastic += e.plastic;
+    friction += e.friction;
   }
   s.energy.contact_damping += damping;
   s.energy.contact_plastic += plastic;

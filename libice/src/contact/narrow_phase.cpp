@@ -282,7 +282,8 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
 
 }  // namespace
 
-// The active slots per body, in candidate order (ContactWorkspace::body_pairs).
+// The active slots per body, in candidate order (ContactWorkspace::body_pairs),
+// and all of them (active_pairs).
 // After the narrow loop every candidate's slot_active is exact (each was
 // either forgotten or made active), so the large slots are not read here.
 void index_active_pairs(const Model& m, ContactWorkspace& cw) {
@@ -300,8 +301,10 @@ void index_active_pairs(const Model& m, ContactWorkspace& cw) {
   cw.body_pairs.resize(cw.body_pair_start[n]);
   std::vector<std::int32_t>& next = cw.body_pair_fill;
   next.assign(cw.body_pair_start.begin(), cw.body_pair_start.end() - 1);
+  cw.active_pairs.clear();
   for (std::int64_t k = 0; k < ncand; ++k) {
     if (!cw.slot_active[k]) continue;
+    cw.active_pairs.push_back(k);
     const ContactCandidate& cd = cw.candidates[k];
     if (cd.a >= n || cd.b >= n) continue;
     cw.body_pairs[next[cd.a]++] = k;
