@@ -58,7 +58,7 @@ TEST_CASE("body damping: the Cholesky solve recovers x from D x", "[contact][dam
     solve_body_damping(s.d, s.b, x);
     for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(x[i] - s.x_true[i]));
   }
-  // (condition numbers up to about 1e3 here, so some 1e-13)
+  // (x_true is of order 1: a backward-stable solve errs by about cond(D) x 1e-16)
   CHECK(worst < 1e-11);
 }
 
