@@ -10,8 +10,6 @@
 #pragma once
 #include <cmath>
 
-#include "ice/geometry.hpp"
-
 namespace ice {
 
 // The lower half of D, row by row: entry (i, j), j <= i, at i (i + 1) / 2 + j.
