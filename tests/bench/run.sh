@@ -12,8 +12,9 @@ for b in "$DIR"/*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
   # Scene programs with their own arguments and scripts, not Google Benchmark
-  # programs: run them as their headers say (real_case.sh, runtime_error.sh).
-  case "$name" in bench_halo|bench_real_case|bench_runtime_error) continue ;; esac
+  # programs: run them as their headers say (real_case.sh, runtime_error.sh;
+  # bench_core_to_core needs both cores).
+  case "$name" in bench_core_to_core|bench_halo|bench_real_case|bench_runtime_error) continue ;; esac
   echo "== $name"
   "${PIN[@]}" "$b" --benchmark_out="$OUT/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done

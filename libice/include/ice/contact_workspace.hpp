@@ -111,6 +111,15 @@ struct ContactWorkspace {
                                              // (not bonded, spheres within reach)
   std::vector<std::int64_t> live_order;      // the live candidates in the order the narrow phase takes them
   std::vector<std::uint8_t> need_world;      // per body: in a live candidate (its world shape is brought up to date)
+  // Thread shares (speed only; src/contact/thread_shares.hpp says why):
+  // slabs of space, one per thread; a pair belongs to its body a's share,
+  // and every per-body and per-pair pass gives each thread its own share.
+  int shares = 1;
+  int share_age = 0;                            // steps since the shares were assigned
+  std::vector<std::uint8_t> body_share;         // per body
+  std::vector<std::int32_t> share_bodies;       // the bodies grouped by share, ascending within
+  std::vector<std::int32_t> share_body_start;   // shares + 1 offsets into share_bodies
+  std::vector<std::int64_t> share_live_start;   // shares + 1 offsets into live_order
   // The active slots of each body, in candidate order (CSR: body i's are
   // body_pairs[body_pair_start[i] .. body_pair_start[i + 1])), so that per-body
   // sums over pairs run in parallel and add in the same order as a serial

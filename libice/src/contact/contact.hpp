@@ -11,6 +11,8 @@
 //                      final forces, histories, structure loads (stage_contact_damping)
 //   ledger.cpp         record_contact_energy: this step's dissipation (stage_record)
 //   coefficients.cpp   contact_coefficients, pair_friction
+//   thread_shares.cpp  assign_thread_shares: which thread takes which bodies
+//                      and pairs in the passes above (speed only)
 // Switched off by Switches::contact. (The functions are not named
 // stage_broadphase / stage_contact because the Stage enumerators carry
 // those names in the same namespace.)

@@ -23,8 +23,8 @@
 
 #include "contact/body_damping.hpp"
 #include "contact/contact.hpp"
+#include "contact/thread_shares.hpp"
 #include "ice/workspace.hpp"
-#include "util/parallel.hpp"
 
 namespace ice {
 
@@ -46,12 +46,11 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
   cw.damped_body.assign(n, 0);
   const ContactCoefficients& c = cw.coeff;
   const bool indexed = cw.body_pair_start.size() == static_cast<std::size_t>(n) + 1;
-#pragma omp parallel for schedule(dynamic, 32) if (n > parallel_threshold)
-  for (int i = 0; i < n; ++i) {
+  for_each_body_by_share(cw, n > parallel_threshold, [&](int i) {
     if (m.kind[i] != BodyKind::dynamic) {
       cw.mid_velocity[i] = m.kind[i] == BodyKind::driven ? s.velocity[i] : Vec3::Zero();
       cw.mid_angular_velocity[i].setZero();
-      continue;
+      return;
     }
     // The body's own share of its pairs' dashpots, in candidate order.
     BodyDamping D;
@@ -77,7 +76,7 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
       cw.mid_velocity[i] = s.velocity[i] + (0.5 * dt * m.inv_mass[i]) * w.force[i];
       cw.mid_angular_velocity[i] =
           s.angular_velocity[i] + 0.5 * dt * (R * (m.inv_inertia[i] * (R.transpose() * w.torque[i])));
-      continue;
+      return;
     }
     const Mat3 inertia = R * m.inertia[i] * R.transpose();
     for (int r = 0; r < 3; ++r) {
@@ -91,7 +90,7 @@ void estimate_mid_velocities(const Model& m, const State& s, Workspace& w) {
     solve_body_damping(D, f, du);
     cw.mid_velocity[i] = s.velocity[i] + Vec3(du[0], du[1], du[2]);
     cw.mid_angular_velocity[i] = s.angular_velocity[i] + Vec3(du[3], du[4], du[5]);
-  }
+  });
 }
 
 // Updates the pair's chatter watch from its (lagged) normal relative speed;
@@ -166,13 +165,11 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
   const ContactCoefficients& c = cw.coeff;
   const double dt = m.dt;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
-  std::int64_t chattering = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : chattering) if (nlive > parallel_pair_threshold)
-  for (std::int64_t i = 0; i < nlive; ++i) {
-    const std::int64_t k = cw.live_order[i];
-    if (!cw.slot_active[k]) continue;
+  std::vector<ShareLocal<std::int64_t>> chattering_of(cw.shares);
+  for_each_live_by_share(cw, nlive > parallel_pair_threshold, [&](int share, std::int64_t k) {
+    if (!cw.slot_active[k]) return;
     ContactSlot& slot = cw.slot[k];
-    chattering += watch_chatter(slot);
+    chattering_of[share].value += watch_chatter(slot);
     const int a = cw.candidates[k].a, b = cw.candidates[k].b;
     const Vec3 damping_velocity = slot.overlap.area > 0.0
                                       ? Vec3(point_velocity(cw, b, slot.arm_b) - point_velocity(cw, a, slot.arm_a))
@@ -182,7 +179,9 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
     slot.force_b = slot.result.force_b;
     slot.torque_a = slot.arm_a.cross(-slot.force_b);
     slot.torque_b = slot.arm_b.cross(slot.force_b);
-  }
+  });
+  std::int64_t chattering = 0;
+  for (const ShareLocal<std::int64_t>& share : chattering_of) chattering += share.value;
   cw.chattering_pairs = chattering;
   cw.most_chattering_pairs = std::max(cw.most_chattering_pairs, chattering);
   // The bodies' forces with the final contact forces in place of the

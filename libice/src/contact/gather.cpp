@@ -4,7 +4,7 @@
 // the order of a serial loop over the candidates, so the sums are the same
 // for any thread count.
 #include "contact/contact.hpp"
-#include "util/parallel.hpp"
+#include "contact/thread_shares.hpp"
 
 namespace ice {
 
@@ -13,10 +13,9 @@ void gather_contacts(const Model& m, const State&, Workspace& w) {
   const ContactWorkspace& cw = w.contact;
   const int n = static_cast<int>(w.force.size());
   if (cw.body_pair_start.size() != static_cast<std::size_t>(n) + 1) return;  // (no contact stage yet)
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
-  for (int i = 0; i < n; ++i) {
+  for_each_body_by_share(cw, n > parallel_threshold, [&](int i) {
     const int first = cw.body_pair_start[i], last = cw.body_pair_start[i + 1];
-    if (first == last) continue;
+    if (first == last) return;
     Vec3 f = w.force[i], t = w.torque[i];
     for (int e = first; e < last; ++e) {
       const std::int64_t k = cw.body_pairs[e];
@@ -31,7 +30,7 @@ void gather_contacts(const Model& m, const State&, Workspace& w) {
     }
     w.force[i] = f;
     w.torque[i] = t;
-  }
+  });
 }
 
 }  // namespace ice

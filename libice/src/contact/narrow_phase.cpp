@@ -10,14 +10,13 @@
 // that are certainly apart (by a margin), so the forces depend on the State
 // alone, never on the cache.
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
 
 #include "contact/contact.hpp"
+#include "contact/thread_shares.hpp"
 #include "contact/world_shape.hpp"
-#include "util/parallel.hpp"
 
 namespace ice {
 
@@ -127,13 +126,14 @@ void cull_candidates(const Model& m, const State& s, ContactWorkspace& cw) {
     std::atomic_ref<std::uint8_t>(cw.need_world[a]).store(1, std::memory_order_relaxed);
     std::atomic_ref<std::uint8_t>(cw.need_world[b]).store(1, std::memory_order_relaxed);
   }
+  assign_thread_shares(m, s, cw);
   // (fixed bodies keep the world shapes of the last rebuild)
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
-  for (int i = 0; i < n; ++i)
+  for_each_body_by_share(cw, n > parallel_threshold, [&](int i) {
     if (cw.need_world[i] && m.kind[i] != BodyKind::fixed) {
       update_world_shape(m.shape[i], s.orientation[i].toRotationMatrix(), s.position[i], cw.world[i]);
       cw.world_sphere[i] = bounding_sphere(cw.world[i]);
     }
+  });
   cw.sphere_rejects += sphere_rejects;
 }
 
@@ -143,141 +143,154 @@ void order_live_candidates(ContactWorkspace& cw) {
   // be (pair_class): similar pairs take similar branches through the
   // kernel, so grouped they are predicted better. Each pair writes only its
   // own slot: the order changes no result.
-  std::array<std::int64_t, pair_classes + 1> start{};
+  // Grouped first by thread share (body a's), then by class.
+  const int groups = cw.shares * pair_classes;
+  std::vector<std::int64_t> start(groups + 1, 0);
+  auto group_of = [&](std::int64_t k) { return cw.body_share[cw.candidates[k].a] * pair_classes + cw.live[k] - 1; };
   for (std::int64_t k = 0; k < ncand; ++k)
-    if (cw.live[k]) ++start[cw.live[k]];
-  for (int c = 0; c < pair_classes; ++c) start[c + 1] += start[c];
-  const std::int64_t nlive = start[pair_classes];
+    if (cw.live[k]) ++start[group_of(k) + 1];
+  for (int g = 0; g < groups; ++g) start[g + 1] += start[g];
+  const std::int64_t nlive = start[groups];
+  cw.share_live_start.resize(cw.shares + 1);
+  for (int t = 0; t <= cw.shares; ++t) cw.share_live_start[t] = start[t * pair_classes];
   cw.live_order.resize(nlive);
   for (std::int64_t k = 0; k < ncand; ++k)
-    if (cw.live[k]) cw.live_order[start[cw.live[k] - 1]++] = k;
+    if (cw.live[k]) cw.live_order[start[group_of(k)]++] = k;
 }
 
-// The exact overlap of each live candidate, its provisional force
+// Counts of the narrow loop (ContactWorkspace's statistics).
+struct NarrowCounts {
+  std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
+};
+
+// One live candidate k: its exact overlap, its provisional force
 // (pair_force) and, when it yields, the crushed body's new cut (crush): into
 // the pair's slot.
-void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
+void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, std::int64_t k, NarrowCounts& count) {
   const ContactCoefficients& c = cw.coeff;
   const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
   const double dt = m.dt;
-  const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
-  std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : plane_rejects, clipped, touching, witnessed) \
-    if (nlive > parallel_pair_threshold)
-  for (std::int64_t i = 0; i < nlive; ++i) {
-    const std::int64_t k = cw.live_order[i];
-    const ContactCandidate& cd = cw.candidates[k];
-    ContactSlot& slot = cw.slot[k];
-    const int a = cd.a, b = cd.b;
-    const double margin = 1e-9 * std::max(1.0, m.radius[a] + m.radius[b]);
-    const ConvexPolyhedron& wa = cw.world[a];
-    const ConvexPolyhedron& wb = cw.world[b];
-    const BoundingSphere &sa = cw.world_sphere[a], &sb = cw.world_sphere[b];
-    if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
-      ++plane_rejects;
-      forget_slot(cw, k);
-      continue;
-    }
-    // A pair that touched at the last step most likely still does: the
-    // face-direction search would only cost time (intersect rejects apart
-    // pairs by itself, with the same result).
-    Vec3 dir;
-    if (cw.history_of[k] < 0 && find_separating_direction(wa, wb, margin, dir)) {
-      cw.separating_plane[k].normal = dir;
-      cw.has_plane[k] = 1;
-      ++plane_rejects;
-      forget_slot(cw, k);
-      continue;
-    }
-    cw.has_plane[k] = 0;
-    ++clipped;
-    // The pair's history, updated in its slot (a rejected pair's slot
-    // history is never read).
-    ContactPair& h = slot.history;
-    if (cw.history_of[k] >= 0) {
-      h = s.contacts[cw.history_of[k]];
-    } else {
-      h = ContactPair{};
-      h.a = a, h.b = b;
-    }
-    // The elastic overlap: with the crushed body's cut applied, if any.
-    Overlap o;
-    bool only_crushed = false;  // the bodies overlap, but not beyond the cut
-    if (h.cut_body >= 0) {
-      const bool cut_a = h.cut_body == 0;
-      const int cb = cut_a ? a : b;
-      const Mat3 R = s.orientation[cb].toRotationMatrix();
-      Plane cut;
-      cut.normal = R * h.cut_normal;
-      cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
-      const ConvexPolyhedron &wp = cut_a ? wa : wb, &wq = cut_a ? wb : wa;
-      const BoundingSphere &sp = cut_a ? sa : sb, &sq = cut_a ? sb : sa;
-      // A pair that overlapped only in crushed volume at the last step
-      // usually still does: its witness proves it for a few support
-      // evaluations, with the result intersect_cut would give.
-      if (crushed_only_witness_holds(wp, wq, cut, sp, sq, slot.witness)) {
-        only_crushed = true;
-        ++witnessed;
-      } else {
-        UncutOverlap uncut;
-        o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut);
-        slot.witness = CrushedOnlyWitness{};
-        if (o.empty() || !(o.area > 0.0)) {
-          // Nothing beyond the cut: is there anything within it? (The cut
-          // pass often shows it; else the full overlap says.)
-          bool overlapping = uncut == UncutOverlap::overlapping;
-          if (uncut == UncutOverlap::unknown) {
-            const Overlap full = intersect(wa, wb, sa, sb);
-            overlapping = !full.empty() && full.area > 0.0;
-          }
-          if (!overlapping) {
-            forget_slot(cw, k);
-            continue;  // apart: the cut is forgotten
-          }
-          o = Overlap{};
-          only_crushed = true;
-          // (a pair with no witness now, e.g. crossing edge to edge with
-          // no vertex inside, seldom has one at the next step: wait)
-          if (slot.witness_wait > 0) --slot.witness_wait;
-          else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = witness_retry_steps;
-        }
-      }
-    } else {
-      o = intersect(wa, wb, sa, sb);
-      if (o.empty() || !(o.area > 0.0)) {
-        forget_slot(cw, k);
-        continue;
-      }
-    }
-    const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
-    const Vec3 vrel = only_crushed ? Vec3::Zero()
-                            : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
-                                   (s.velocity[a] + s.angular_velocity[a].cross(ra)));
-    const double reduced = pair_reduced_mass(m, a, b);
-    // Provisional force, with the dashpots at the lagged velocity, on a copy
-    // of the history: contact_damping evaluates the pair again at the
-    // step's mid-velocity estimate and makes the history's one update.
-    // (Whether the pair crushes depends on its elastic part alone.)
-    const double mu = pair_friction(m, c, a, b);
-    ContactPair provisional = h;
-    slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
-    if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
-    slot.overlap = o;
-    slot.active = 1;
-    cw.slot_active[k] = 1;
-    ++touching;
-    slot.point = only_crushed ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
-    slot.arm_a = slot.point - s.position[a];
-    slot.arm_b = slot.point - s.position[b];
-    slot.relative_velocity = vrel;
-    slot.force_b = slot.result.force_b;
-    slot.torque_a = slot.arm_a.cross(-slot.force_b);
-    slot.torque_b = slot.arm_b.cross(slot.force_b);
+  const ContactCandidate& cd = cw.candidates[k];
+  ContactSlot& slot = cw.slot[k];
+  const int a = cd.a, b = cd.b;
+  const double margin = 1e-9 * std::max(1.0, m.radius[a] + m.radius[b]);
+  const ConvexPolyhedron& wa = cw.world[a];
+  const ConvexPolyhedron& wb = cw.world[b];
+  const BoundingSphere &sa = cw.world_sphere[a], &sb = cw.world_sphere[b];
+  if (cw.has_plane[k] && gap_along(wa, wb, cw.separating_plane[k].normal) > margin) {
+    ++count.plane_rejects;
+    forget_slot(cw, k);
+    return;
   }
-  cw.plane_rejects += plane_rejects;
-  cw.clipped += clipped;
-  cw.touching += touching;
-  cw.witnessed += witnessed;
+  // A pair that touched at the last step most likely still does: the
+  // face-direction search would only cost time (intersect rejects apart
+  // pairs by itself, with the same result).
+  Vec3 dir;
+  if (cw.history_of[k] < 0 && find_separating_direction(wa, wb, margin, dir)) {
+    cw.separating_plane[k].normal = dir;
+    cw.has_plane[k] = 1;
+    ++count.plane_rejects;
+    forget_slot(cw, k);
+    return;
+  }
+  cw.has_plane[k] = 0;
+  ++count.clipped;
+  // The pair's history, updated in its slot (a rejected pair's slot
+  // history is never read).
+  ContactPair& h = slot.history;
+  if (cw.history_of[k] >= 0) {
+    h = s.contacts[cw.history_of[k]];
+  } else {
+    h = ContactPair{};
+    h.a = a, h.b = b;
+  }
+  // The elastic overlap: with the crushed body's cut applied, if any.
+  Overlap o;
+  bool only_crushed = false;  // the bodies overlap, but not beyond the cut
+  if (h.cut_body >= 0) {
+    const bool cut_a = h.cut_body == 0;
+    const int cb = cut_a ? a : b;
+    const Mat3 R = s.orientation[cb].toRotationMatrix();
+    Plane cut;
+    cut.normal = R * h.cut_normal;
+    cut.offset = h.cut_offset + cut.normal.dot(s.position[cb]);
+    const ConvexPolyhedron &wp = cut_a ? wa : wb, &wq = cut_a ? wb : wa;
+    const BoundingSphere &sp = cut_a ? sa : sb, &sq = cut_a ? sb : sa;
+    // A pair that overlapped only in crushed volume at the last step
+    // usually still does: its witness proves it for a few support
+    // evaluations, with the result intersect_cut would give.
+    if (crushed_only_witness_holds(wp, wq, cut, sp, sq, slot.witness)) {
+      only_crushed = true;
+      ++count.witnessed;
+    } else {
+      UncutOverlap uncut;
+      o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut);
+      slot.witness = CrushedOnlyWitness{};
+      if (o.empty() || !(o.area > 0.0)) {
+        // Nothing beyond the cut: is there anything within it? (The cut
+        // pass often shows it; else the full overlap says.)
+        bool overlapping = uncut == UncutOverlap::overlapping;
+        if (uncut == UncutOverlap::unknown) {
+          const Overlap full = intersect(wa, wb, sa, sb);
+          overlapping = !full.empty() && full.area > 0.0;
+        }
+        if (!overlapping) {
+          forget_slot(cw, k);
+          return;  // apart: the cut is forgotten
+        }
+        o = Overlap{};
+        only_crushed = true;
+        // (a pair with no witness now, e.g. crossing edge to edge with
+        // no vertex inside, seldom has one at the next step: wait)
+        if (slot.witness_wait > 0) --slot.witness_wait;
+        else if (!find_crushed_only_witness(wp, wq, cut, sp, sq, slot.witness)) slot.witness_wait = witness_retry_steps;
+      }
+    }
+  } else {
+    o = intersect(wa, wb, sa, sb);
+    if (o.empty() || !(o.area > 0.0)) {
+      forget_slot(cw, k);
+      return;
+    }
+  }
+  const Vec3 ra = o.centroid - s.position[a], rb = o.centroid - s.position[b];
+  const Vec3 vrel = only_crushed ? Vec3::Zero()
+                          : Vec3((s.velocity[b] + s.angular_velocity[b].cross(rb)) -
+                                 (s.velocity[a] + s.angular_velocity[a].cross(ra)));
+  const double reduced = pair_reduced_mass(m, a, b);
+  // Provisional force, with the dashpots at the lagged velocity, on a copy
+  // of the history: contact_damping evaluates the pair again at the
+  // step's mid-velocity estimate and makes the history's one update.
+  // (Whether the pair crushes depends on its elastic part alone.)
+  const double mu = pair_friction(m, c, a, b);
+  ContactPair provisional = h;
+  slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
+  if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
+  slot.overlap = o;
+  slot.active = 1;
+  cw.slot_active[k] = 1;
+  ++count.touching;
+  slot.point = only_crushed ? Vec3(0.5 * (s.position[a] + s.position[b])) : o.centroid;
+  slot.arm_a = slot.point - s.position[a];
+  slot.arm_b = slot.point - s.position[b];
+  slot.relative_velocity = vrel;
+  slot.force_b = slot.result.force_b;
+  slot.torque_a = slot.arm_a.cross(-slot.force_b);
+  slot.torque_b = slot.arm_b.cross(slot.force_b);
+}
+
+// narrow_pair for every live candidate, each thread over its own share.
+void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
+  const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
+  std::vector<ShareLocal<NarrowCounts>> counts(cw.shares);
+  for_each_live_by_share(cw, nlive > parallel_pair_threshold,
+                         [&](int share, std::int64_t k) { narrow_pair(m, s, cw, k, counts[share].value); });
+  for (const ShareLocal<NarrowCounts>& share : counts) {
+    cw.plane_rejects += share.value.plane_rejects;
+    cw.clipped += share.value.clipped;
+    cw.touching += share.value.touching;
+    cw.witnessed += share.value.witnessed;
+  }
 }
 
 }  // namespace

@@ -169,7 +169,8 @@ TEST_CASE("bonded pairs do not contact until their beam breaks") {
   CHECK(std::abs(w.force[1].y()) < 1e-9);
 }
 
-TEST_CASE("same bits for one and two threads") {
+TEST_CASE("same bits for one, two and three threads") {
+  // (three: more thread shares than this machine's cores, and an odd split)
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     Model m;
@@ -199,11 +200,12 @@ TEST_CASE("same bits for one and two threads") {
   const int saved = omp_get_max_threads();
   const auto one = run(1);
   const auto two = run(2);
+  const auto three = run(3);
   omp_set_num_threads(saved);
   REQUIRE(one.size() == two.size());
-  bool same = true;
-  for (std::size_t i = 0; i < one.size(); ++i) same = same && std::memcmp(&one[i], &two[i], sizeof(double)) == 0;
-  CHECK(same);
+  REQUIRE(one.size() == three.size());
+  CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(one.data(), three.data(), one.size() * sizeof(double)) == 0);
 }
 
 TEST_CASE("time step limit is the chain bound of flat slab contacts, the normal dashpots not shortening it") {
