@@ -20,13 +20,16 @@
 # RUNS (the Saarinen runs' folder: cases/saarinen2000/runtime-error, which is
 # committed, so an interrupted sweep continues from a clone on any machine;
 # OUT/saarinen with QUICK=1). A run already in RUNS is reused. Each run keeps
-# result.json: icefl's statistics, the CPU time, the SHA-256 of its F-L
-# record (fl.csv, not kept), the commit and the machine that ran it.
+# result.json: icefl's statistics (the maximum line load unfiltered and
+# after the validation report's 1 Hz low-pass), the CPU time, the SHA-256 of
+# its F-L record, the commit and the machine that ran it; and the record
+# itself, fl.csv.gz, so a measure can be taken again without rerunning.
 set -euo pipefail
 BIN=${BIN:-build/release/bin}
 BENCH=${BENCH:-build/release/bench}
 CASE=cases/saarinen2000/case.json
 CASE_DT=1e-4  # the case's time.dt
+LOWPASS_HZ=1  # the validation report's low-pass before its maxima (cases/saarinen2000/report.py)
 if [ -n "${QUICK:-}" ]; then
   OUT=${OUT:-out/runtime-error-quick}
   RUNS=${RUNS:-$OUT/saarinen}
@@ -68,22 +71,27 @@ saarinen_run() {
       "$BIN/icesim" "$CASE" -o "$dir/run.h5" --until "$UNTIL" --threads 1 -q \
       --set "mesh.seed=$seed" --set "time.dt=$dt" --set "contact.skin=$skin" --set output.checkpoint_interval=1e9
     "$BIN/icefl" "$dir/run.h5" -o "$dir/fl.csv" --stats --events > "$dir/icefl.log"
-    python3 - "$dir" "$seed" "$dt" "$skin" "$COMMIT" "$MACHINE" "$load" "$(cut -d ' ' -f 1 /proc/loadavg)" <<'EOF'
+    "$BIN/icefl" "$dir/run.h5" -o "$dir/filtered.csv" --stats --lowpass "$LOWPASS_HZ" >> "$dir/icefl.log"
+    python3 - "$dir" "$seed" "$dt" "$skin" "$COMMIT" "$MACHINE" "$load" "$(cut -d ' ' -f 1 /proc/loadavg)" "$LOWPASS_HZ" <<'EOF'
 import hashlib, json, sys
 d, seed, dt, skin = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
 user, system = map(float, open(d + "/time.txt").read().split()[-2:])
 st = json.load(open(d + "/fl.stats.json"))
+filtered = json.load(open(d + "/filtered.stats.json"))
 with open(d + "/fl.csv", "rb") as f:
     record = hashlib.sha256(f.read()).hexdigest()
 json.dump({"seed": seed, "dt_s": dt, "skin_m": skin, "cpu_s": user + system,
            "max_line_load_kN_per_m": st["max_line_load_kN_per_m"],
+           "max_line_load_filtered_kN_per_m": filtered["max_line_load_kN_per_m"],
+           "lowpass_Hz": float(sys.argv[9]),
            "mean_line_load_kN_per_m": st["mean_line_load_kN_per_m"],
            "events": st["events"], "L_end_m": st["L_end_m"], "record_sha256": record,
            "commit": sys.argv[5], "machine": sys.argv[6],
            "load_average_start_end": [float(sys.argv[7]), float(sys.argv[8])]},
           open(d + "/result.json", "w"))
 EOF
-    mkdir -p "$final" && mv "$dir/result.json" "$final/" && rm -rf "$dir"
+    gzip -n -9 "$dir/fl.csv"
+    mkdir -p "$final" && mv "$dir/fl.csv.gz" "$final/" && mv "$dir/result.json" "$final/" && rm -rf "$dir"
     dir=$final
   fi
   cat "$dir/result.json"; echo

@@ -74,8 +74,16 @@ md += ["", "## Saarinen case to t = %g s (L = %g m)" % (until, SPEED * until), "
        "(%d seeds). The yardstick of what an error means in this chaotic process is the reference's spread "
        "between seeds (standard deviation / mean)." % (reference_dt, len(reference)), ""]
 md.append("| dt [s] | skin [m] | seeds | CPU per run [s] | max q [kN/m] | mean q [kN/m] | events | "
-          "error max q | error mean q | error events | record as at the case's dt, derived skin |")
-md.append("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+          "error max q | error mean q | error events | max q, filtered [kN/m] | error max q, filtered | "
+          "record as at the case's dt, derived skin |")
+md.append("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+# The maximum after the validation report's low-pass: only in the runs made
+# since it was recorded ("-" where a group or the reference lacks it).
+FILTERED = "max_line_load_filtered_kN_per_m"
+
+
+def has(group, key):
+    return bool(group) and all(key in r for r in group)
 saarinen_points = []
 for (dt, skin), g in sorted(groups.items()):
     errors = []
@@ -87,9 +95,13 @@ for (dt, skin), g in sorted(groups.items()):
     same = [(r["seed"], dt, skin) in records and
             records[(r["seed"], dt, skin)] == records.get((r["seed"], case_dt, 0.0)) for r in g]
     identical = "-" if dt != case_dt or default else "byte for byte" if all(same) else "differs"
-    md.append("| %s | %s | %d | %.3g | %.4g | %.4g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+    filtered = "%.4g" % mean(g, FILTERED) if has(g, FILTERED) else "-"
+    filtered_error = ("%.3g" % (abs(mean(g, FILTERED) - mean(reference, FILTERED)) / mean(reference, FILTERED))
+                      if has(g, FILTERED) and has(reference, FILTERED) else "-")
+    md.append("| %s | %s | %d | %.3g | %.4g | %.4g | %.3g | %.3g | %.3g | %.3g | %s | %s | %s |" % (
         label, "0 (derived)" if skin == 0 else "%g" % skin, len(g), mean(g, "cpu_s"),
-        mean(g, metrics[0][0]), mean(g, metrics[1][0]), mean(g, "events"), *errors, identical))
+        mean(g, metrics[0][0]), mean(g, metrics[1][0]), mean(g, "events"), *errors, filtered, filtered_error,
+        identical))
     saarinen_points.append((dt, skin, mean(g, "cpu_s"), errors[0], errors[1], default))
 if reference:
     md += ["", "Spread between seeds at the reference: " + ", ".join(
