@@ -166,9 +166,10 @@ struct NarrowCounts {
 // One live candidate k: its exact overlap, its provisional force
 // (pair_force) and, when it yields, the crushed body's new cut (crush): into
 // the pair's slot.
-void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, std::int64_t k, NarrowCounts& count) {
+// yield_depth: the overlap depth at which the force law crushes (narrow_loop's).
+void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yield_depth, std::int64_t k,
+                 NarrowCounts& count) {
   const ContactCoefficients& c = cw.coeff;
-  const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
   const double dt = m.dt;
   const ContactCandidate& cd = cw.candidates[k];
   ContactSlot& slot = cw.slot[k];
@@ -281,10 +282,12 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, std::int6
 
 // narrow_pair for every live candidate, each thread over its own share.
 void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
+  const ContactCoefficients& c = cw.coeff;
+  const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
   std::vector<ShareLocal<NarrowCounts>> counts(cw.shares);
   for_each_live_by_share(cw, nlive > parallel_pair_threshold,
-                         [&](int share, std::int64_t k) { narrow_pair(m, s, cw, k, counts[share].value); });
+                         [&](int share, std::int64_t k) { narrow_pair(m, s, cw, yield_depth, k, counts[share].value); });
   for (const ShareLocal<NarrowCounts>& share : counts) {
     cw.plane_rejects += share.value.plane_rejects;
     cw.clipped += share.value.clipped;
