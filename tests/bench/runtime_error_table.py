@@ -102,10 +102,13 @@ for (dt, skin), g in sorted(groups.items()):
         label, "0 (derived)" if skin == 0 else "%g" % skin, len(g), mean(g, "cpu_s"),
         mean(g, metrics[0][0]), mean(g, metrics[1][0]), mean(g, "events"), *errors, filtered, filtered_error,
         identical))
-    saarinen_points.append((dt, skin, mean(g, "cpu_s"), errors[0], errors[1], default))
+    e_filtered = (abs(mean(g, FILTERED) - mean(reference, FILTERED)) / mean(reference, FILTERED)
+                  if has(g, FILTERED) and has(reference, FILTERED) else float("nan"))
+    saarinen_points.append((dt, skin, mean(g, "cpu_s"), errors[0], errors[1], e_filtered, default))
 if reference:
     md += ["", "Spread between seeds at the reference: " + ", ".join(
-        "%s %.3g" % (name, spread(reference, key)) for key, name in metrics) + "."]
+        "%s %.3g" % (name, spread(reference, key)) for key, name in metrics) +
+        (", max q filtered %.3g" % spread(reference, FILTERED) if has(reference, FILTERED) else "") + "."]
 with open(os.path.join(out, "table.md"), "w") as f:
     f.write("\n".join(md) + "\n")
 
@@ -122,10 +125,18 @@ with open(os.path.join(out, "analytic.dat"), "w") as f, open(os.path.join(out, "
         f.write("%g %g\n" % (r["cpu_s"], max(r["error"], FLOOR)))
         if r["default"]:
             d.write("%g %g\n" % (r["cpu_s"], max(r["error"], FLOOR)))
+# Columns: CPU, error of max q unfiltered, of mean q, of max q filtered (NaN
+# where not recorded), default, skin. Only the time steps are labelled: the
+# larger skins lie on the case's dt (their records are the same bytes).
 with open(os.path.join(out, "saarinen.dat"), "w") as f:
-    for dt, skin, cpu, e_max, e_mean, default in saarinen_points:
-        f.write("%g %g %g %g %d \"dt %g%s\"\n" % (cpu, e_max, e_mean, dt, default, dt, "" if skin == 0 else " skin %g" % skin))
-yardstick = spread(reference, metrics[0][0]) if len(reference) > 1 else float("nan")
+    for dt, skin, cpu, e_max, e_mean, e_filtered, default in saarinen_points:
+        f.write("%g %g %g %g %d %g \"%s\"\n" % (cpu, e_max, e_mean, e_filtered, default, skin,
+                                                "dt %g s" % dt if skin == 0 else ""))
+# The validation report's measure is the filtered maximum: the plot uses it
+# (and its spread between seeds as the yardstick) when every run has it.
+filtered_plot = all(p[5] == p[5] for p in saarinen_points) and has(reference, FILTERED)
+max_column, max_key = (4, FILTERED) if filtered_plot else (2, metrics[0][0])
+yardstick = spread(reference, max_key) if len(reference) > 1 else float("nan")
 
 plots = ", ".join("'analytic.dat' index %d with linespoints title '%s: %s'" % (k, s, p) for k, (s, p) in enumerate(series))
 gp = """set terminal pngcairo size 1400,600 noenhanced
@@ -144,14 +155,22 @@ set title 'Saarinen case to L = %g m (reference dt = %g s)'
 set key inside left top
 """ % (FLOOR, plots, SPEED * until, reference_dt)
 if saarinen_points:
+    max_title = "max line load, 1 Hz low-pass" if filtered_plot else "max line load"
     if yardstick == yardstick:  # not NaN
-        gp += "plot %g with lines dashtype 2 linecolor rgb 'gray' title 'spread of max q between seeds', \\\n" % yardstick
+        gp += "plot %g with lines dashtype 2 linecolor rgb 'gray' title 'spread between seeds (%s)', \\\n" % (
+            yardstick, max_title)
     else:
         gp += "plot \\\n"
-    gp += ("  'saarinen.dat' using 1:2 with points pointtype 7 title 'max line load', \\\n"
-           "  'saarinen.dat' using 1:3 with points pointtype 5 title 'mean line load', \\\n"
-           "  'saarinen.dat' using 1:2:6 with labels offset 1,1 font ',8' notitle, \\\n"
-           "  'saarinen.dat' using 1:($5 > 0 ? $2 : 1/0) with points pointtype 6 pointsize 3 linecolor rgb 'black' title 'default'\n")
+    gp += "  'saarinen.dat' using 1:($6 == 0 ? $%d : 1/0) with points pointtype 7 title '%s', \\\n" % (
+        max_column, max_title)
+    gp += ("  'saarinen.dat' using 1:($6 > 0 ? $%d : 1/0) with points pointtype 12 pointsize 2 "
+           "title 'larger skins, max (at the case dt)', \\\n" % max_column)
+    if filtered_plot:
+        gp += "  'saarinen.dat' using 1:2 with points pointtype 4 title 'max line load, unfiltered', \\\n"
+    gp += ("  'saarinen.dat' using 1:3 with points pointtype 5 title 'mean line load', \\\n"
+           "  'saarinen.dat' using 1:%d:7 with labels offset 0,1.2 font ',8' notitle, \\\n"
+           "  'saarinen.dat' using 1:($5 > 0 ? $%d : 1/0) with points pointtype 6 pointsize 3 linecolor rgb 'black' "
+           "title 'default'\n" % (max_column, max_column))
 gp += "unset multiplot\n"
 with open(os.path.join(out, "runtime_error.gp"), "w") as f:
     f.write(gp)
