@@ -24,6 +24,7 @@
 #include "contact/body_damping.hpp"
 #include "contact/contact.hpp"
 #include "contact/thread_shares.hpp"
+#include "util/prefetch.hpp"
 #include "ice/workspace.hpp"
 
 namespace ice {
@@ -166,7 +167,10 @@ void contact_damping(const Model& m, State& s, Workspace& w) {
   const double dt = m.dt;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
   std::vector<ShareLocal<std::int64_t>> chattering_of(cw.shares);
-  for_each_live_by_share(cw, nlive > parallel_pair_threshold, [&](int share, std::int64_t k) {
+  auto prefetch_slot = [&](std::int64_t k) {
+    if (cw.slot_active[k]) prefetch_bytes(&cw.slot[k], sizeof(ContactSlot));
+  };
+  for_each_live_by_share_ahead(cw, nlive > parallel_pair_threshold, prefetch_slot, [&](int share, std::int64_t k) {
     if (!cw.slot_active[k]) return;
     ContactSlot& slot = cw.slot[k];
     chattering_of[share].value += watch_chatter(slot);

@@ -17,6 +17,7 @@
 #include "contact/contact.hpp"
 #include "contact/thread_shares.hpp"
 #include "contact/world_shape.hpp"
+#include "util/prefetch.hpp"
 
 namespace ice {
 
@@ -286,8 +287,21 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
   const double yield_depth = c.normal_stiffness > 0.0 ? c.plastic_limit / c.normal_stiffness : 0.0;
   const std::int64_t nlive = static_cast<std::int64_t>(cw.live_order.size());
   std::vector<ShareLocal<NarrowCounts>> counts(cw.shares);
-  for_each_live_by_share(cw, nlive > parallel_pair_threshold,
-                         [&](int share, std::int64_t k) { narrow_pair(m, s, cw, yield_depth, k, counts[share].value); });
+  // What a later pair will read: body b's vertices (every live pair's
+  // first test) and, for a pair that touched at the last step (it will most
+  // likely be clipped), its slot, its history and body b's planes. (Body a
+  // is mostly the previous pair's: the pairs are in candidate order.)
+  auto prefetch_pair = [&](std::int64_t k) {
+    const ConvexPolyhedron& wb = cw.world[cw.candidates[k].b];
+    prefetch_bytes(wb.vertices.data(), wb.vertices.size() * sizeof(Vec3));
+    if (cw.history_of[k] < 0) return;
+    prefetch_bytes(&cw.slot[k], sizeof(ContactSlot));
+    prefetch_bytes(&s.contacts[cw.history_of[k]], sizeof(ContactPair));
+    prefetch_bytes(wb.planes.data(), wb.planes.size() * sizeof(Plane));
+  };
+  for_each_live_by_share_ahead(cw, nlive > parallel_pair_threshold, prefetch_pair, [&](int share, std::int64_t k) {
+    narrow_pair(m, s, cw, yield_depth, k, counts[share].value);
+  });
   for (const ShareLocal<NarrowCounts>& share : counts) {
     cw.plane_rejects += share.value.plane_rejects;
     cw.clipped += share.value.clipped;

@@ -1,6 +1,6 @@
 // assign_thread_shares: every body in exactly one share, the shares slabs of
 // space balanced by their pairs' expected cost, kept for a while and
-// assigned again when the thread count changes.
+// assigned again when the thread count changes; the share loops' look-ahead.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -117,4 +117,30 @@ TEST_CASE("thread shares: kept for a while, assigned again for a new thread coun
   CHECK(row.cw.shares == 3);
   CHECK(row.cw.share_age == 0);
   check_partition(row.m, row.cw);
+}
+
+TEST_CASE("thread shares: the look-ahead names the pair live_lookahead later in the same share") {
+  const Threads threads(2);
+  ContactWorkspace cw;
+  cw.shares = 2;
+  cw.share_live_start = {0, 20, 39};  // 20 and 19 live pairs
+  for (int i = 0; i < 39; ++i) cw.live_order.push_back(1000 + 7 * i % 39);
+  // Per share, the calls in order: +k for f(k), -k for ahead(k).
+  std::vector<std::vector<std::int64_t>> calls(cw.shares);
+  std::vector<int> share_of_pair(2000, -1);
+  for (int t = 0; t < cw.shares; ++t)
+    for (std::int64_t i = cw.share_live_start[t]; i < cw.share_live_start[t + 1]; ++i) share_of_pair[cw.live_order[i]] = t;
+  for_each_live_by_share_ahead(
+      cw, true, [&](std::int64_t k) { calls[share_of_pair[k]].push_back(-k); },
+      [&](int share, std::int64_t k) { calls[share].push_back(k); });
+  for (int t = 0; t < cw.shares; ++t) {
+    const std::int64_t begin = cw.share_live_start[t], end = cw.share_live_start[t + 1];
+    std::vector<std::int64_t> expected;
+    for (std::int64_t i = begin; i < end; ++i) {
+      if (i + live_lookahead < end) expected.push_back(-cw.live_order[i + live_lookahead]);
+      expected.push_back(cw.live_order[i]);
+    }
+    CHECK(calls[t] == expected);
+    CHECK(static_cast<std::int64_t>(calls[t].size()) == 2 * (end - begin) - live_lookahead);
+  }
 }
