@@ -37,9 +37,7 @@ struct Pair {
 std::uint64_t add_bits(std::uint64_t h, const Overlap& o) {
   const double v[] = {o.volume, o.centroid.x(), o.centroid.y(), o.centroid.z(),
                       o.area_vector_a.x(), o.area_vector_a.y(), o.area_vector_a.z()};
-  const auto* p = reinterpret_cast<const unsigned char*>(v);
-  for (std::size_t i = 0; i < sizeof(v); ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
+  return bench::fnv1a(h, v, sizeof(v));
 }
 
 }  // namespace
@@ -80,7 +78,7 @@ int main(int argc, char** argv) {
                    : intersect(world[p.a], world[p.b], sphere[p.a], sphere[p.b]);
     };
     // Each kind timed on its own, repeated for the given time.
-    std::uint64_t checksum = 1469598103934665603ull;
+    std::uint64_t checksum = bench::fnv1a_start;
     for (const Pair& p : pairs) checksum = add_bits(checksum, overlap(p));
     double ns[2] = {0.0, 0.0};
     long count[2] = {0, 0};

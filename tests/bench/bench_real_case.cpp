@@ -35,13 +35,9 @@ namespace {
 
 // Bitwise checksum of positions and velocities (FNV-1a over the bytes).
 std::uint64_t checksum(const State& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto add = [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
-  for (const Vec3& x : s.position) add(x.data(), 3 * sizeof(double));
-  for (const Vec3& v : s.velocity) add(v.data(), 3 * sizeof(double));
+  std::uint64_t h = bench::fnv1a_start;
+  for (const Vec3& x : s.position) h = bench::fnv1a(h, x.data(), 3 * sizeof(double));
+  for (const Vec3& v : s.velocity) h = bench::fnv1a(h, v.data(), 3 * sizeof(double));
   return h;
 }
 
