@@ -95,15 +95,19 @@ for (dt, skin), g in sorted(groups.items()):
     same = [(r["seed"], dt, skin) in records and
             records[(r["seed"], dt, skin)] == records.get((r["seed"], case_dt, 0.0)) for r in g]
     identical = "-" if dt != case_dt or default else "byte for byte" if all(same) else "differs"
-    filtered = "%.4g" % mean(g, FILTERED) if has(g, FILTERED) else "-"
-    filtered_error = ("%.3g" % (abs(mean(g, FILTERED) - mean(reference, FILTERED)) / mean(reference, FILTERED))
-                      if has(g, FILTERED) and has(reference, FILTERED) else "-")
+    # A run made before the filtered maximum was recorded whose record is the
+    # default run's byte for byte has the default's filtered maximum.
+    source = g if has(g, FILTERED) else groups.get((case_dt, 0.0), []) if identical == "byte for byte" else []
+    filtered_known = has(source, FILTERED) and has(reference, FILTERED)
+    e_filtered = (abs(mean(source, FILTERED) - mean(reference, FILTERED)) / mean(reference, FILTERED)
+                  if filtered_known else float("nan"))
+    note = "" if source is g else " (the same record)"
+    filtered = "%.4g%s" % (mean(source, FILTERED), note) if has(source, FILTERED) else "-"
+    filtered_error = "%.3g" % e_filtered if filtered_known else "-"
     md.append("| %s | %s | %d | %.3g | %.4g | %.4g | %.3g | %.3g | %.3g | %.3g | %s | %s | %s |" % (
         label, "0 (derived)" if skin == 0 else "%g" % skin, len(g), mean(g, "cpu_s"),
         mean(g, metrics[0][0]), mean(g, metrics[1][0]), mean(g, "events"), *errors, filtered, filtered_error,
         identical))
-    e_filtered = (abs(mean(g, FILTERED) - mean(reference, FILTERED)) / mean(reference, FILTERED)
-                  if has(g, FILTERED) and has(reference, FILTERED) else float("nan"))
     saarinen_points.append((dt, skin, mean(g, "cpu_s"), errors[0], errors[1], e_filtered, default))
 if reference:
     md += ["", "Spread between seeds at the reference: " + ", ".join(
