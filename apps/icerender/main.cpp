@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "icerender/sequence.hpp"
+#include "ice/analysis.hpp"
 #include "ice/run_file.hpp"
 #include "ice/version.hpp"
 
@@ -21,6 +22,14 @@ namespace {
 Vec3 vec3(const std::vector<double>& v, const char* name) {
   if (v.size() != 3) throw Error(std::string("--") + name + " needs x,y,z");
   return Vec3(v[0], v[1], v[2]);
+}
+
+// A file's path, size and modification time: frames drawn from an older
+// version of it are not kept.
+std::string file_identity(const std::string& path) {
+  namespace fs = std::filesystem;
+  return fs::absolute(path).string() + " size " + std::to_string(fs::file_size(path)) + " mtime " +
+         std::to_string(fs::last_write_time(path).time_since_epoch().count());
 }
 
 int run(int argc, char** argv) {
@@ -38,7 +47,7 @@ int run(int argc, char** argv) {
       "Units: times in s, lengths in m, speeds in m/s; print sizes in mm, cm or in, text in pt.",
       "icerender"};
   app.set_help_flag("-h,--help", "show this help and exit");
-  std::string run_path, out, spec_path, camera, colour, damage, events_path, video, size;
+  std::string run_path, out, spec_path, camera, colour, damage, events_path, video, size, inset_record;
   std::vector<double> eye, target, up, range;
   std::optional<double> fov, from, to, time, dpi, font_pt;
   double every = 0.0, before = 2.0, after = 2.0, fps = 10.0;
@@ -77,6 +86,9 @@ int run(int argc, char** argv) {
   app.add_option("--before", before, "with --events: start this long before each event's start [s] (default 2)");
   app.add_option("--after", after, "with --events: end this long after each event's end [s] (default 2)");
   app.add_flag("--inset", inset, "draw the F-L record with a marker at the current L (lower right)");
+  app.add_option("--inset-record", inset_record,
+                 "the inset's F-L record from this file instead of the run's own (implies --inset): another run\n"
+                 "file or icefl's CSV record, e.g. a whole ensemble run's record.csv beside one stretch's frames");
   app.add_flag("--no-labels", no_labels, "no time / L text");
   app.add_flag("--no-edges", no_edges, "no element edge lines");
   app.add_flag("--no-colour-bar,--no-color-bar", no_bar, "no colour bar or legend");
@@ -123,7 +135,7 @@ int run(int argc, char** argv) {
     spec.height = px.height;
   }
   if (samples) spec.samples = *samples;
-  if (inset) spec.inset = true;
+  if (inset || !inset_record.empty()) spec.inset = true;
   if (no_labels) spec.labels = false;
   if (no_edges) spec.edges = false;
   if (no_bar) spec.colour_bar = false;
@@ -168,12 +180,14 @@ int run(int argc, char** argv) {
 
   SequenceOptions opt;
   opt.force = force;
-  {
-    // A re-run of icesim into the same file must not keep the old frames.
-    namespace fs = std::filesystem;
-    auto mtime = fs::last_write_time(run_path).time_since_epoch().count();
-    opt.source_id = fs::absolute(run_path).string() + " size " + std::to_string(fs::file_size(run_path)) + " mtime " +
-                    std::to_string(mtime);
+  // A re-run of icesim into the same file must not keep the old frames.
+  opt.source_id = file_identity(run_path);
+  if (!inset_record.empty()) {
+    // The inset draws F [N] against L [m]: a CSV record's width (for line
+    // loads) is not used, so any positive value will do.
+    const FLRecord record = read_fl_record(inset_record, "", 1.0);
+    opt.inset_curve = LoadCurve{record.pushed_length, record.horizontal};
+    opt.source_id += "; inset record " + file_identity(inset_record);
   }
   if (single) opt.single_path = out;
   else opt.out_dir = out;

@@ -10,7 +10,7 @@ this machine (WORK/RUN/stretch-K/run.h5[.partial], which are not committed).
 Each event has four moments (moments()); of the events whose moments the
 kept run files hold, the one with the largest peak is drawn by icerender at
 each moment (the stored frame nearest to it; interaction camera, print
-size, F-L inset) into RESULTS/RUN/event/, with event.json (which event, the
+size, the whole run's F-L record as the inset) into RESULTS/RUN/event/, with event.json (which event, the
 moments, the options, the commit): the report shows them. Standard library
 only.
 """
@@ -117,12 +117,12 @@ def main():
         name = "%d_%s.png" % (k + 1, label)
         path = holder(t)
         run([os.path.join(bin_dir, "icerender"), path, "-o", os.path.join(staged, name), "--time", "%.3f" % t,
-             "-q"] + RENDER)
+             "-q", "--inset-record", os.path.join(rdir, "record.csv")] + RENDER)
         panels.append({"panel": name, "moment": label, "time_s": t,
                        "run_file": os.path.relpath(path, os.path.join(work, run_name))})
     commit = run([os.path.join(bin_dir, "icerender"), "--version"]).split("commit ")[-1].split()[0]
     meta = {"format": "ice-fdem-event-figure", "run": run_name, "event": event, "panels": panels,
-            "render_options": RENDER, "frame_interval_s": FRAME, "icerender_commit": commit,
+            "render_options": RENDER + ["--inset-record", "record.csv"], "frame_interval_s": FRAME, "icerender_commit": commit,
             "events_from": "icefl record.csv --lowpass %g --events" % LOWPASS}
     with open(os.path.join(staged, "event.json"), "w") as f:
         json.dump(meta, f, indent=1)

@@ -202,16 +202,19 @@ def report_markdown(rows, discussion):
     r = shown_event(rows)
     if r:
         e = r["event"]["event"]
+        whole = "--inset-record" in r["event"].get("render_options", [])  # event.py's later pictures
+        inset = ("the inset is the run's whole F-L record (unfiltered)" if whole else
+                 "the inset is the F-L record (unfiltered) of the stretch's run file drawn")
         md.append("### A peak event (the paper's Figure 4)")
         md.append("")
         md.append("%s, peak event %d: the filtered load peaks at %.2f kN/m at t = %.1f s (L = %.2f m); of the "
                   "runs' events whose frames the run files on the machine that ran them kept, the largest "
                   "(`cases/saarinen2000/event.py`). Four moments of the filtered load: ride-up (rising through "
                   "half the peak), the peak, the failure (falling below half the peak) and the drop (the "
-                  "event's end); the stored frame nearest each (frames every 0.5 s). Colour: beam damage; the "
-                  "inset is the F-L record of the run file drawn, with the moment's marker." % (
+                  "event's end); the stored frame nearest each (frames every 0.5 s). Colour: beam damage; "
+                  "%s, with the moment's marker." % (
                       r["name"], e["index"] + 1, e["peak"]["F"] / r["case"]["structures"][0]["width"] / 1000.0,
-                      e["peak"]["time"], e["peak"]["L"]))
+                      e["peak"]["time"], e["peak"]["L"], inset))
         md.append("")
         for p in r["event"]["panels"]:
             md.append("- %s, t = %.1f s: ![%s](validation/%s/event/%s)" % (

@@ -332,7 +332,7 @@ SequenceReport render_sequence(const SceneModel& scene, const FrameSource& sourc
   }
 
   std::unique_ptr<Renderer> renderer;  // created only if a frame needs drawing
-  const LoadCurve curve = spec.inset ? source.loads() : LoadCurve{};
+  const LoadCurve curve = !spec.inset ? LoadCurve{} : opt.inset_curve.empty() ? source.loads() : opt.inset_curve;
   for (size_t k = 0; k < frames.size(); ++k) {
     if (!redo && fs::exists(files[k])) {
       ++rep.skipped;

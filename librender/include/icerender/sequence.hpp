@@ -49,6 +49,10 @@ struct SequenceOptions {
   // Identity of the frames' source (icerender: run path, size, mtime),
   // written into render.json so frames of an older run are not kept.
   std::string source_id;
+  // With spec.inset: the inset's F-L record in place of the source's own
+  // (icerender --inset-record: a whole run's record beside the frames of one
+  // stretch). Empty: the source's. Name it in source_id too.
+  LoadCurve inset_curve;
 };
 
 struct SequenceReport {

@@ -181,6 +181,55 @@ TEST_CASE("render_sequence from a run file: numbered PNGs, render.json, resume, 
   CHECK(!fs::exists(d / "frames" / "frame_00003.png"));
 }
 
+TEST_CASE("render_sequence: the inset can draw a record other than the source's", "[render]") {
+  fs::path d = scratch("inset_record");
+  const std::string run = (d / "run.h5").string();
+  test::write_tiny_run(run, 6);
+  RunReader reader(run);
+  SceneModel scene = scene_from_run(reader);
+  RunFrames src(reader);
+  RenderSpec spec;
+  spec.width = 480;  // room for the inset's plot at the default text size
+  spec.height = 300;
+  spec.inset = true;
+  const auto frames = frames_between(src.frame_times(), 1.0, 1.0, 0.0);
+  REQUIRE(frames.size() == 1);
+  auto render_with = [&](const LoadCurve& curve, const std::string& name) {
+    SequenceOptions opt;
+    opt.single_path = (d / name).string();
+    opt.inset_curve = curve;
+    render_sequence(scene, src, spec, frames, opt);
+    return read_png(opt.single_path);
+  };
+  const LoadCurve own = src.loads();
+  REQUIRE(own.pushed_length.size() > 2);
+  const Image from_source = render_with({}, "source.png");
+  // The source's own record given explicitly: the same picture, pixel for pixel.
+  CHECK(from_source.rgba == render_with(own, "same.png").rgba);
+  // Another record (twice as long, the load turned over): only the inset
+  // changes, so every changed pixel is in the image's lower right quarter.
+  LoadCurve other = own;
+  for (size_t k = 0; k < other.force.size(); ++k) {
+    other.pushed_length[k] *= 2.0;
+    other.force[k] = own.force[other.force.size() - 1 - k] + 1.0;
+  }
+  const Image from_other = render_with(other, "other.png");
+  int changed = 0, changed_outside = 0;
+  for (int y = 0; y < from_other.height; ++y)
+    for (int x = 0; x < from_other.width; ++x)
+      if (std::memcmp(from_other.at(x, y), from_source.at(x, y), 3) != 0) {
+        ++changed;
+        if (x < from_other.width / 2 || y < from_other.height / 2) ++changed_outside;
+      }
+  CHECK(changed > 20);
+  CHECK(changed_outside == 0);
+  // Without spec.inset no record is drawn, whatever opt.inset_curve holds.
+  spec.inset = false;
+  const Image none = render_with({}, "none.png");
+  CHECK(render_with(other, "none_other.png").rgba == none.rgba);
+  CHECK(none.rgba != from_source.rgba);
+}
+
 TEST_CASE("render specs: JSON keys, custom cameras and one-line errors", "[render]") {
   RenderSpec s = parse_spec(R"({"width": 640, "height": 360, "camera": {"eye": [1, -5, 2], "target": [1, 0, 0]},
                                 "color": "elevation", "range": [-0.1, 0.5], "inset": true})", "spec.json");
