@@ -42,23 +42,16 @@ void for_each_body_by_share(const ContactWorkspace& cw, bool parallel, F&& f) {
   });
 }
 
-// Calls f(share, k) for every live candidate k in cw.live_order, each
-// thread for the pairs of its own share (a pair's share is its body a's).
-template <class F>
-void for_each_live_by_share(const ContactWorkspace& cw, bool parallel, F&& f) {
-  for_each_share(cw.shares, parallel, [&](int share) {
-    for (std::int64_t i = cw.share_live_start[share]; i < cw.share_live_start[share + 1]; ++i) f(share, cw.live_order[i]);
-  });
-}
-
 // Pairs ahead at which for_each_live_by_share_ahead calls `ahead` (far
 // enough for a line to arrive from the other core's cache, about 200 ns,
 // while the pairs between are computed; 4 and 8 measured the same).
 inline constexpr std::int64_t live_lookahead = 4;
 
-// for_each_live_by_share, and before pair k, ahead(k2) for the pair k2
-// that comes live_lookahead pairs later in the same share (to prefetch its
-// data: docs/performance.md, "Prefetching the pairs").
+// Calls f(share, k) for every live candidate k in cw.live_order, each
+// thread for the pairs of its own share (a pair's share is its body a's),
+// and before pair k, ahead(k2) for the pair k2 that comes live_lookahead
+// pairs later in the same share (to prefetch its data: docs/performance.md,
+// "Prefetching the pairs").
 template <class Ahead, class F>
 void for_each_live_by_share_ahead(const ContactWorkspace& cw, bool parallel, Ahead&& ahead, F&& f) {
   for_each_share(cw.shares, parallel, [&](int share) {
