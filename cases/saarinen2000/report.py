@@ -89,11 +89,23 @@ def analyse(results, out, bin_dir):
         event_json = os.path.join(d, "event", "event.json")  # event.py's pictures
         event = load_json(event_json) if os.path.exists(event_json) else None
         rows.append({"name": name, "elements": elements, "seed": seed, "prov": prov, "case": case, "stats": st,
-                     "raw": raw, "records": record, "event": event, "dir": d})
+                     "raw": raw, "records": record, "event": event, "dir": d,
+                     "filtered_csv": os.path.join(o, "fl.csv")})
     icefl(bin_dir, "envelope", *[r["records"] for r in rows], "--width", str(width), "--structure", "plane",
           "--lowpass", str(LOWPASS), "-o", os.path.join(out, "validation", "envelope.csv"),
           "--plot", os.path.join(out, "validation", "envelope.png"))
     return rows
+
+
+def max_line_load_to(row, L_max):
+    """The run's largest filtered line load [kN/m] over L <= L_max, from
+    icefl's filtered record (analyse())."""
+    width = row["case"]["structures"][0]["width"]
+    with open(row["filtered_csv"]) as f:
+        head = f.readline().strip().split(",")
+        iL, iF = head.index("L_m"), head.index("F_lowpass_N")
+        F = [float(r[iF]) for r in (line.strip().split(",") for line in f) if r and r[0] and float(r[iL]) <= L_max]
+    return max(F) / width / 1e3
 
 
 def f3(v):
@@ -179,11 +191,17 @@ def report_markdown(rows, discussion):
                       PAPER * (1 + PAPER_BAND), PAPER_2D, spread))
     sizes = sorted({r["elements"] for r in rows})
     if len(sizes) > 1:
+        # Over the pushed length every run has reached, so that unfinished
+        # runs are compared on the same part of the case as finished ones.
+        common = min(r["stats"]["L_end_m"] for r in rows)
         parts = []
         for n in sizes:
-            g = [r["stats"]["max_line_load_kN_per_m"] for r in rows if r["elements"] == n]
-            parts.append("%d elements %.3f kN/m (%d runs)" % (n, sum(g) / len(g), len(g)))
-        md.append("- By element count (the paper found no trend with element size): " + "; ".join(parts) + ".")
+            g = [max_line_load_to(r, common) for r in rows if r["elements"] == n]
+            parts.append("%d elements %.3f kN/m (%d run%s)" % (n, sum(g) / len(g), len(g), "" if len(g) == 1 else "s"))
+        md.append("- By element count (the paper found no trend with element size), the mean of the maxima "
+                  "(filtered) over %s: " % (
+                      "the whole case" if common >= L_full - 1e-9 else "L <= %.2f m, the length every run has reached"
+                      % common) + "; ".join(parts) + ".")
     if unfinished:
         md.append("- **Not finished:** " + "; ".join("%s at L = %.2f m of %g m" % (
             r["name"], r["stats"]["L_end_m"], L_full) for r in unfinished) +
