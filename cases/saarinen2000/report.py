@@ -97,6 +97,19 @@ def analyse(results, out, bin_dir):
     return rows
 
 
+def time_left(prov, duration):
+    """' (last stretch: N steps/s on T threads, about H h (or M min) more at that rate)'
+    for an unfinished run, from its provenance; '' when it has no timed stretch."""
+    timed = [st for st in prov["stretches"] if st.get("steps_per_s")]
+    if not timed:
+        return ""
+    last = timed[-1]
+    seconds = (duration - prov["t_end_s"]) / prov["dt_s"] / last["steps_per_s"]
+    left = "%.1f h" % (seconds / 3600.0) if seconds >= 3600.0 else "%.0f min" % (seconds / 60.0)
+    return " (last stretch: %.0f steps/s on %d thread%s, about %s more at that rate)" % (
+        last["steps_per_s"], last["threads"], "" if last["threads"] == 1 else "s", left)
+
+
 def max_line_load_to(row, L_max):
     """The run's largest filtered line load [kN/m] over L <= L_max, from
     icefl's filtered record (analyse())."""
@@ -203,10 +216,11 @@ def report_markdown(rows, discussion):
                       "the whole case" if common >= L_full - 1e-9 else "L <= %.2f m, the length every run has reached"
                       % common) + "; ".join(parts) + ".")
     if unfinished:
-        md.append("- **Not finished:** " + "; ".join("%s at L = %.2f m of %g m" % (
-            r["name"], r["stats"]["L_end_m"], L_full) for r in unfinished) +
+        md.append("- **Not finished:** " + "; ".join("%s at L = %.2f m of %g m%s" % (
+            r["name"], r["stats"]["L_end_m"], L_full, time_left(r["prov"], duration)) for r in unfinished) +
             ". Their maxima are the maxima so far; each resumes from its committed checkpoint "
-            "(cases/saarinen2000/ensemble.sh).")
+            "(cases/saarinen2000/ensemble.sh). A run's speed changes as rubble piles up, so the time left "
+            "is a guide only.")
     md.append("")
     md.append("## Figures")
     md.append("")

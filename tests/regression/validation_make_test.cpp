@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "cli_support.hpp"
@@ -66,7 +67,20 @@ TEST_CASE("make validation: runs in stretches kept in RESULTS, the report from t
   const std::string report = read(dir.path / "out/validation.md");
   CHECK(report.find("| [e60-s1](validation/e60-s1/fl.png) | 60 | 1 | running | 0.01 |") != std::string::npos);
   CHECK(report.find("| [e80-s1](validation/e80-s1/fl.png) | 80 | 1 | running | 0.01 |") != std::string::npos);
-  CHECK(report.find("Not finished:** e60-s1 at L = 0.01 m of 16.5 m; e80-s1 at L = 0.01 m") != std::string::npos);
+  CHECK(report.find("Not finished:** e60-s1 at L = 0.01 m of 16.5 m (last stretch: ") != std::string::npos);
+  CHECK(report.find("; e80-s1 at L = 0.01 m of 16.5 m (last stretch: ") != std::string::npos);
+  {
+    // The time left: the case's steps to 330 s at the last stretch's speed
+    // (in h from one hour up, else in min).
+    std::smatch m;
+    const std::regex left(
+        R"(e60-s1 at L = 0\.01 m of 16\.5 m \(last stretch: (\d+) steps/s on 1 thread, about ([0-9.]+) (h|min) more)");
+    REQUIRE(std::regex_search(report, m, left));
+    const double rate = std::stod(m[1].str()), left_s = std::stod(m[2].str()) * (m[3].str() == "h" ? 3600.0 : 60.0);
+    const double expected_s = (330.0 - 0.3) / 1e-4 / rate;
+    CHECK(m[3].str() == (expected_s >= 3600.0 ? "h" : "min"));
+    CHECK(left_s == Approx(expected_s).epsilon(0.5 / rate).margin(m[3].str() == "h" ? 0.051 * 3600.0 : 0.51 * 60.0));
+  }
   CHECK(fs::exists(dir.path / "out/validation/envelope.png"));
   CHECK(fs::exists(dir.path / "out/validation/e80-s1/fl.png"));
   CHECK(read(dir.path / "out/validation.html").find("<table>") != std::string::npos);
