@@ -1,6 +1,7 @@
 // icerender from the command line: what -o names (one PNG image, a folder
 // of frames, or a refused picture format), decided before the run is read;
-// print sizes; the interaction camera as the default for peak events; and
+// print sizes; the inset's record from another file; the interaction camera
+// as the default for peak events; and
 // icesim -q, which makes its run, says nothing.
 #include <catch2/catch.hpp>
 
@@ -85,6 +86,27 @@ TEST_CASE("icerender -o: FILE.png in any case is one image, other formats are re
     CHECK(count_lines(r.output) == 1);
     CHECK_FALSE(fs::exists(d.path / "bad.png"));
   }
+
+  // --inset-record: icefl's CSV record is drawn in the inset (and named in
+  // the image's spec); a file that is not a record is one error line, no image.
+  REQUIRE(run_tool("icefl", d / "run.h5" + " -o " + d / "record.csv").status == 0);
+  const CommandResult with_record = run_tool("icerender", d / "run.h5" + " -o " + d / "inset.png" + " --inset-record " +
+                                                              d / "record.csv" + " -q");
+  INFO(with_record.output);
+  CHECK(with_record.status == 0);
+  {
+    std::ifstream in(d.path / "inset.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find("\"inset\": true") != std::string::npos);
+    CHECK(text.find("inset record " + (d.path / "record.csv").string()) != std::string::npos);
+  }
+  std::ofstream(d / "not_a_record.csv") << "a,b\n1,2\n";
+  const CommandResult bad_record = run_tool("icerender", d / "run.h5" + " -o " + d / "bad_inset.png" +
+                                                             " --inset-record " + d / "not_a_record.csv");
+  CHECK(bad_record.status == 1);
+  CHECK(count_lines(bad_record.output) == 1);
+  CHECK(bad_record.output.find("not_a_record.csv") != std::string::npos);
+  CHECK_FALSE(fs::exists(d.path / "bad_inset.png"));
 
   // A sequence of peak events is drawn with the interaction camera unless told otherwise.
   std::ofstream(d / "events.json") << R"({"events": [{"start_time": 0.0, "peak_time": 0.005, "end_time": 0.01}]})";
