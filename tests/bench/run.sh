@@ -14,7 +14,7 @@ for b in "$DIR"/*; do
   # Scene programs with their own arguments and scripts, not Google Benchmark
   # programs: run them as their headers say (real_case.sh, runtime_error.sh;
   # bench_core_to_core needs both cores).
-  case "$name" in bench_core_to_core|bench_crushed_pairs|bench_halo|bench_real_case|bench_runtime_error) continue ;; esac
+  case "$name" in bench_core_to_core|bench_crushed_pairs|bench_halo|bench_overlap_drift|bench_real_case|bench_runtime_error) continue ;; esac
   echo "== $name"
   "${PIN[@]}" "$b" --benchmark_out="$OUT/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done
