@@ -26,6 +26,7 @@ struct Workspace {
   std::vector<std::array<Vec3, 3>> beam_damping_slot;  // per beam: damping force on b, damping torques on a, b
   std::vector<double> beam_energy;              // per beam: stored elastic energy (intact or cohesive) [J]
   std::vector<double> beam_fracture;            // per beam: energy dissipated by softening this step [J]
+  std::vector<std::int32_t> intact_beams;       // the beams intact at the start of the step, ascending (beam_forces)
   std::vector<Vec3> water_force, water_torque;  // per body: buoyancy + drag
   std::vector<Vec3> drag_force, drag_torque;    // per body: drag alone (ledger)
   std::vector<double> buoyancy_potential;       // per body [J]

@@ -12,9 +12,17 @@ void beam_forces(const Model& m, State& s, Workspace& w) {
   const bool fracture = m.switches.fracture;
   const FailureCriterion criterion = m.failure_criterion ? m.failure_criterion : &mixed_mode_failure;
   std::int64_t failures = 0;
-#pragma omp parallel for schedule(static) reduction(+ : failures) if (nb > parallel_threshold)
-  for (int k = 0; k < nb; ++k) {
-    if (s.bond[k] != BondState::intact) continue;
+  // The threads split the intact beams, not all beams: the broken ones lie
+  // together at the ice edge, so halves of all beams would give one thread
+  // the broken front and the other the intact sheet behind it.
+  std::vector<std::int32_t>& intact = w.intact_beams;
+  intact.clear();
+  for (int k = 0; k < nb; ++k)
+    if (s.bond[k] == BondState::intact) intact.push_back(k);
+  const int ni = static_cast<int>(intact.size());
+#pragma omp parallel for schedule(static) reduction(+ : failures) if (ni > parallel_threshold)
+  for (int i = 0; i < ni; ++i) {
+    const int k = intact[i];
     const BeamCoefficients& c = m.beam_coef[k];
     const auto [a, b] = m.beam_ends[k];
     const BeamDeformation d = beam_deformation(c, w.rotation[a], w.rotation[b], s.position[a], s.position[b],
