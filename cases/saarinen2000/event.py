@@ -10,9 +10,9 @@ this machine (WORK/RUN/stretch-K/run.h5[.partial], which are not committed).
 Each event has four moments (moments()); of the events whose moments the
 kept run files hold, the one with the largest peak is drawn by icerender at
 each moment (the stored frame nearest to it; interaction camera, print
-size, the whole run's F-L record as the inset) into RESULTS/RUN/event/, with event.json (which event, the
-moments, the options, the commit): the report shows them. Standard library
-only.
+size, the whole run's F-L record as the inset) into RESULTS/RUN/event/,
+with event.json (which event, the moments, the options, the commit): the
+report shows them. Standard library only.
 """
 import json
 import os
@@ -122,7 +122,8 @@ def main():
                        "run_file": os.path.relpath(path, os.path.join(work, run_name))})
     commit = run([os.path.join(bin_dir, "icerender"), "--version"]).split("commit ")[-1].split()[0]
     meta = {"format": "ice-fdem-event-figure", "run": run_name, "event": event, "panels": panels,
-            "render_options": RENDER + ["--inset-record", "record.csv"], "frame_interval_s": FRAME, "icerender_commit": commit,
+            "render_options": RENDER + ["--inset-record", "record.csv"], "frame_interval_s": FRAME,
+            "icerender_commit": commit,
             "events_from": "icefl record.csv --lowpass %g --events" % LOWPASS}
     with open(os.path.join(staged, "event.json"), "w") as f:
         json.dump(meta, f, indent=1)
