@@ -1,6 +1,6 @@
 // A run's model and state at one of its checkpoints, rebuilt as icesim
 // --resume does (its case, mesh and time step), for the scene programs
-// (bench_real_case, bench_halo, bench_crushed_pairs).
+// (bench_real_case, bench_halo, bench_crushed_pairs, bench_overlap_drift).
 #pragma once
 #include <cstddef>
 #include <cstdint>
