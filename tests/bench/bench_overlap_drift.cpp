@@ -17,6 +17,25 @@
 // sum X(n+k), which weighs each pair by its size, as its force does).
 // Steps where the pair's cut moved (it crushed) are counted apart: there
 // the overlap would have to be computed anyway.
+//
+// It also tries an update that follows the bodies' motion instead of time:
+// from the exact overlap at step n (volume V, centroid c, area vector S from
+// a into b), the volume k steps later is V - S . d, with d the displacement
+// of c carried by body b minus that carried by body a (first order in the
+// relative motion at the contact), and the contact normal is S turned with
+// the crushed body (or with a, for an uncut pair). Its errors (motion_V
+// relative to the exact volume; motion_n, the angle to the exact normal
+// [rad], its total the mean angle) count the reference steps n at which the
+// pair did not yield and its cut did not move up to n + k, as a scheme
+// would have to. The centroid's displacement misses the turn of the faces
+// about it; face_V is the first-order update that has it: the overlap
+// polyhedron built at step n, each face moved by the body whose surface it
+// lies on, V + sum over faces of area x normal . displacement of the face's
+// centroid (exact for rigid motions to first order in the faces' sweep).
+// moment_V is the same to first order from two vectors a pair could keep:
+// with S_b = -S and M_b the moment about c of the area vectors of the
+// faces on b's surface, V + S_b . d + M_b . theta, theta the rotation of b
+// relative to a since step n (axis x angle).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -70,7 +89,72 @@ constexpr int nh = static_cast<int>(sizeof(horizons) / sizeof(horizons[0]));
 struct KindErrors {
   Errors change_v, change_a;
   Errors hold_v[nh], hold_a[nh], linear_v[nh], linear_a[nh];
+  Errors motion_v[nh], motion_n[nh], face_v[nh], moment_v[nh];
   long steps = 0, cut_moved = 0;
+};
+
+// Body poses at the start of one step (where the narrow phase sees them).
+struct Poses {
+  std::vector<Vec3> position;
+  std::vector<Quat> orientation;
+};
+
+// Where the point c, carried by body i from poses p0 to p1, is.
+Vec3 carried(const Poses& p0, const Poses& p1, int i, const Vec3& c) {
+  return p1.position[i] + p1.orientation[i] * (p0.orientation[i].conjugate() * (c - p0.position[i]));
+}
+
+// One face of an overlap polyhedron: its area vector (outward), area
+// centroid and the body whose surface it lies on.
+struct OverlapFace {
+  Vec3 area_vector, centroid;
+  int body;
+};
+
+// The faces of wa n wb (with the crushed body's cut, if any) and the body
+// each lies on: the overlap built by clipping wa with b's planes, a face
+// counted as b's when its plane is one of b's (or b's cut).
+std::vector<OverlapFace> overlap_faces(const ConvexPolyhedron& wa, const ConvexPolyhedron& wb, int a, int b,
+                                       int cut_body, const Plane& cut) {
+  std::vector<Plane> b_planes = wb.planes;
+  if (cut_body == 1) b_planes.push_back(cut);
+  ConvexPolyhedron o = cut_body == 0 ? clip(wa, cut) : wa;
+  for (const Plane& p : b_planes) {
+    if (o.empty()) break;
+    o = clip(o, p);
+  }
+  std::vector<OverlapFace> faces;
+  if (o.empty()) return faces;
+  const double scale = std::max(1.0, (o.vertices[0]).cwiseAbs().maxCoeff());
+  for (std::size_t f = 0; f < o.faces.size(); ++f) {
+    const std::vector<int>& loop = o.faces[f];
+    const Vec3& v0 = o.vertices[loop[0]];
+    Vec3 area = Vec3::Zero(), moment = Vec3::Zero();
+    for (std::size_t j = 1; j + 1 < loop.size(); ++j) {
+      const Vec3 &v1 = o.vertices[loop[j]], &v2 = o.vertices[loop[j + 1]];
+      const Vec3 tri = 0.5 * (v1 - v0).cross(v2 - v0);
+      const double w = tri.dot(o.planes[f].normal);
+      area += tri;
+      moment += w * (v0 + v1 + v2) / 3.0;
+    }
+    const double total = area.dot(o.planes[f].normal);
+    if (!(total > 0.0)) continue;
+    bool on_b = false;
+    for (const Plane& p : b_planes)
+      on_b = on_b || (p.normal.dot(o.planes[f].normal) > 1.0 - 1e-9 && std::abs(p.offset - o.planes[f].offset) < 1e-9 * scale);
+    faces.push_back({area, moment / total, on_b ? b : a});
+  }
+  return faces;
+}
+
+// A touching pair's exact overlap at one step, from its slot.
+struct Exact {
+  long step;
+  int a, b, cut_body;
+  double volume;
+  Vec3 centroid, area_vector;
+  bool yielded;
+  std::vector<OverlapFace> faces;
 };
 
 }  // namespace
@@ -88,8 +172,29 @@ int main(int argc, char** argv) {
     w.resize(m);
     for (long k = 0; k < warmup; ++k) step(m, s, w);
     std::map<std::uint64_t, std::vector<Sample>> pairs;
+    std::map<std::uint64_t, std::vector<Exact>> exact;
+    std::vector<Poses> poses;
     for (long n = 0; n < steps; ++n) {
+      poses.push_back({s.position, s.orientation});
       step(m, s, w);
+      for (std::int64_t k : w.contact.active_pairs) {
+        const ContactSlot& slot = w.contact.slot[k];
+        if (slot.overlap.empty() || !(slot.overlap.area > 0.0)) continue;  // crushed only
+        const ContactCandidate& cd = w.contact.candidates[k];
+        const std::uint64_t key = (static_cast<std::uint64_t>(cd.a) << 32) | static_cast<std::uint32_t>(cd.b);
+        const ContactPair& h = slot.history;
+        Plane cut;
+        if (h.cut_body >= 0) {
+          const int cb = h.cut_body == 0 ? cd.a : cd.b;
+          cut.normal = poses.back().orientation[cb] * h.cut_normal;
+          cut.offset = h.cut_offset + cut.normal.dot(poses.back().position[cb]);
+        }
+        exact[key].push_back({n, cd.a, cd.b, h.cut_body, slot.overlap.volume, slot.overlap.centroid,
+                              slot.overlap.area_vector_a, slot.result.yielded,
+                              slot.result.yielded ? std::vector<OverlapFace>{}
+                                                  : overlap_faces(w.contact.world[cd.a], w.contact.world[cd.b], cd.a,
+                                                                  cd.b, h.cut_body, cut)});
+      }
       for (const ContactPair& h : s.contacts) {
         if (!h.touching || !(h.previous_volume > 0.0) || !(h.previous_area > 0.0)) continue;
         const std::uint64_t key = (static_cast<std::uint64_t>(h.a) << 32) | static_cast<std::uint32_t>(h.b);
@@ -130,6 +235,37 @@ int main(int argc, char** argv) {
         }
       }
     }
+    for (auto& [key, series] : exact) {
+      for (std::size_t i = 0; i < series.size(); ++i) {
+        const Exact& x0 = series[i];
+        for (int h = 0; h < nh; ++h) {
+          const int k = horizons[h];
+          if (i + k >= series.size() || series[i + k].step != x0.step + k) continue;
+          bool clean = true;  // no yield (so no cut moved) from n to n + k - 1
+          for (int j = 0; j < k; ++j) clean = clean && !series[i + j].yielded;
+          if (!clean || series[i + k].cut_body != x0.cut_body) continue;
+          const Exact& later = series[i + k];
+          const Poses &p0 = poses[x0.step], &p1 = poses[later.step];
+          const Vec3 d = carried(p0, p1, x0.b, x0.centroid) - carried(p0, p1, x0.a, x0.centroid);
+          const int turner = x0.cut_body == 1 ? x0.b : x0.a;
+          const Vec3 n = p1.orientation[turner] * (p0.orientation[turner].conjugate() * x0.area_vector.normalized());
+          KindErrors& e = kinds[x0.cut_body >= 0 ? 1 : 0];
+          e.motion_v[h].add(x0.volume - x0.area_vector.dot(d) - later.volume, later.volume);
+          double v = x0.volume;
+          for (const OverlapFace& f : x0.faces) v += f.area_vector.dot(carried(p0, p1, f.body, f.centroid) - f.centroid);
+          e.face_v[h].add(v - later.volume, later.volume);
+          Vec3 moment_b = Vec3::Zero();
+          for (const OverlapFace& f : x0.faces)
+            if (f.body == x0.b) moment_b += (f.centroid - x0.centroid).cross(f.area_vector);
+          const Eigen::AngleAxisd turn(p1.orientation[x0.b] * p0.orientation[x0.b].conjugate() *
+                                       (p1.orientation[x0.a] * p0.orientation[x0.a].conjugate()).conjugate());
+          e.moment_v[h].add(x0.volume - x0.area_vector.dot(d) + moment_b.dot(turn.angle() * turn.axis()) - later.volume,
+                            later.volume);
+          const double cosine = std::clamp(n.dot(later.area_vector.normalized()), -1.0, 1.0);
+          e.motion_n[h].add(std::acos(cosine), 1.0);  // (total: the mean angle)
+        }
+      }
+    }
     std::printf("{\"checkpoint\": \"%s\", \"t_s\": %.4f, \"dt_s\": %g, \"warmup\": %ld, \"steps\": %ld, \"pairs\": %zu",
                 argv[1], s.time, m.dt, warmup, steps, pairs.size());
     const char* names[2] = {"uncut", "crushed"};
@@ -138,9 +274,11 @@ int main(int argc, char** argv) {
       std::printf(",\n \"%s\": {\"pair_steps\": %ld, \"cut_moved\": %ld,\n  \"change_per_step\": {\"V\": %s, \"A\": %s}",
                   names[kind], e.steps, e.cut_moved, e.change_v.json().c_str(), e.change_a.json().c_str());
       for (int h = 0; h < nh; ++h)
-        std::printf(",\n  \"ahead_%d\": {\"hold_V\": %s, \"hold_A\": %s,\n             \"linear_V\": %s, \"linear_A\": %s}",
+        std::printf(",\n  \"ahead_%d\": {\"hold_V\": %s, \"hold_A\": %s,\n             \"linear_V\": %s, \"linear_A\": %s,"
+                    "\n             \"motion_V\": %s, \"motion_n\": %s, \"face_V\": %s, \"moment_V\": %s}",
                     horizons[h], e.hold_v[h].json().c_str(), e.hold_a[h].json().c_str(), e.linear_v[h].json().c_str(),
-                    e.linear_a[h].json().c_str());
+                    e.linear_a[h].json().c_str(), e.motion_v[h].json().c_str(), e.motion_n[h].json().c_str(),
+                    e.face_v[h].json().c_str(), e.moment_v[h].json().c_str());
       std::printf("}");
     }
     std::printf("}\n");

@@ -100,6 +100,11 @@ ClippedVolume clipped_volume(const ConvexPolyhedron& p, const Plane& h);
 //                (t_B a translation of B), so n = S_A/|S_A| points from A
 //                into B and a repulsive force on B acts along +n.
 //  area          |S_A|, the contact area.
+//  area_moment_a M_A = the same faces' integral of (x - centroid) x A's
+//                outward normal dA. With S_A, the volume's change to first
+//                order when the bodies move rigidly by displacements d_a,
+//                d_b at the centroid and turn by theta_a, theta_b:
+//                dV = -S_A . (d_b - d_a) - M_A . (theta_b - theta_a).
 // Faces of A and B that are coplanar (within a tolerance of 1e-12 of the
 // pair's size and position scale) with the same outward normal are counted
 // once, on A. Coplanar faces with opposite normals mean the bodies only
@@ -111,6 +116,7 @@ struct Overlap {
   Vec3 centroid = Vec3::Zero();
   Vec3 area_vector_a = Vec3::Zero();
   double area = 0.0;
+  Vec3 area_moment_a = Vec3::Zero();
   bool empty() const { return volume <= 0.0; }
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);

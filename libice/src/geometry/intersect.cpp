@@ -73,8 +73,10 @@ struct Accumulator {
   detail::PolygonScratch scratch;
   detail::VolumeSums sums;
   Vec3 area_vector = Vec3::Zero();
-  bool sum_b = false;                 // also sum the area vector of B's pieces
+  Vec3 area_moment = Vec3::Zero();    // of A's pieces about o
+  bool sum_b = false;                 // sum the area vector and moment of B's pieces instead
   Vec3 area_vector_b = Vec3::Zero();  // (A cut by a half-space: S_A = -S_B, see intersect_cut)
+  Vec3 area_moment_b = Vec3::Zero();
 };
 
 // Clips face f of p by the planes of q that next_cut() yields (ncut of
@@ -127,8 +129,13 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
   const Plane& own = p.planes[f];
   const detail::FaceSums fs = detail::face_sums(poly, m, own.normal, acc.o);
   acc.sums.add(fs, own.offset - own.normal.dot(acc.o));
-  if (p_is_a) acc.area_vector += fs.area * own.normal;
-  else if (acc.sum_b) acc.area_vector_b += fs.area * own.normal;
+  if (p_is_a) {
+    acc.area_vector += fs.area * own.normal;
+    acc.area_moment += fs.moment.cross(own.normal);
+  } else if (acc.sum_b) {
+    acc.area_vector_b += fs.area * own.normal;
+    acc.area_moment_b += fs.moment.cross(own.normal);
+  }
 }
 
 Overlap finish(const Accumulator& acc) {
@@ -138,6 +145,10 @@ Overlap finish(const Accumulator& acc) {
   r.centroid = acc.o + acc.sums.moment / acc.sums.volume;
   r.area_vector_a = acc.sum_b ? Vec3(-acc.area_vector_b) : acc.area_vector;
   r.area = r.area_vector_a.norm();
+  // (the overlap's surface is closed: the moments of A's and B's faces
+  // about any point cancel, as their area vectors do)
+  const Vec3 moment_about_o = acc.sum_b ? Vec3(-acc.area_moment_b) : acc.area_moment;
+  r.area_moment_a = moment_about_o - (r.centroid - acc.o).cross(r.area_vector_a);
   return r;
 }
 

@@ -1,6 +1,6 @@
 // Intersection of convex polyhedra against closed forms, the area vector
-// against a finite-difference gradient of the volume, symmetry, degenerate
-// inputs and determinism.
+// against a finite-difference gradient of the volume (and the area moment in
+// a turn), symmetry, degenerate inputs and determinism.
 #include <catch2/catch.hpp>
 #include <cstring>
 
@@ -167,6 +167,58 @@ TEST_CASE("area vector is minus the gradient of the volume in B's translation", 
     ++checked;
   }
   CHECK(checked == 40);
+}
+
+namespace {
+
+// The volume of a x b (with the cut, if any) when B turns by angle about
+// the unit axis through c, its cut (if B's) turning with it.
+double volume_with_b_turned(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane* cut, bool cut_a,
+                            const Vec3& c, const Vec3& axis, double angle) {
+  const Mat3 R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  const ConvexPolyhedron turned = b.transformed(R, c - R * c);
+  if (!cut) return intersect(a, turned).volume;
+  Plane moved = *cut;
+  if (!cut_a) {
+    moved.normal = R * cut->normal;
+    moved.offset = cut->offset - cut->normal.dot(c) + moved.normal.dot(c);
+  }
+  return intersect_cut(a, turned, moved, cut_a).volume;
+}
+
+}  // namespace
+
+TEST_CASE("area moment is minus the gradient of the volume in B's turn about the centroid", "[geometry][intersect]") {
+  // dV = -M_A . theta_b for B turning about the overlap's centroid; with a
+  // cut on either body (B's turns with it), and M_A(A, B) = -M_A(B, A).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int k = 0; k < 400 && checked < 60; ++k) {
+    const auto a = test::random_prism(rng, Vec3::Zero(), 0.05);
+    const auto b = test::random_prism(rng, Vec3(0.5, 0.0, 0.0), 0.2);
+    const Overlap full = intersect(a, b);
+    if (full.volume < 1e-4) continue;
+    Plane cut;
+    cut.normal = Vec3(u(rng), u(rng), u(rng)).normalized();
+    cut.offset = cut.normal.dot(full.centroid) + 0.05 * u(rng);
+    const int kind = checked % 3;  // no cut, A cut, B cut
+    const bool cut_a = kind == 1;
+    const Overlap o = kind == 0 ? full : intersect_cut(a, b, cut, cut_a);
+    if (o.volume < 1e-5) continue;
+    const double step = 1e-5;
+    Vec3 grad;
+    for (int i = 0; i < 3; ++i)
+      grad[i] = (volume_with_b_turned(a, b, kind ? &cut : nullptr, cut_a, o.centroid, Vec3::Unit(i), step) -
+                 volume_with_b_turned(a, b, kind ? &cut : nullptr, cut_a, o.centroid, Vec3::Unit(i), -step)) /
+                (2 * step);
+    // (the turn moves B's surface by up to its size, about 1 m, per radian)
+    INFO("pair " << k << " kind " << kind << " M_A " << o.area_moment_a.transpose() << " -grad " << -grad.transpose());
+    CHECK((o.area_moment_a + grad).norm() < 1e-5 * o.area);
+    if (kind == 0) CHECK((intersect(b, a).area_moment_a + o.area_moment_a).norm() < 1e-12 * o.area);
+    ++checked;
+  }
+  CHECK(checked == 60);
 }
 
 TEST_CASE("intersection is deterministic to the bit", "[geometry][intersect]") {
