@@ -108,6 +108,24 @@ def sets(options):
     return found
 
 
+# Case keys added to icesim after runs of the ensemble began, each with the
+# value that gives the code's behaviour from before it: a stretch by newer
+# code resolves the key, the run's first stretches did not, and at that value
+# both are the same run.
+ADDED_KEYS = {("contact", "overlap_refresh_steps"): 1}
+
+
+def same_case(recorded, case):
+    """The resolved cases are equal, but for ADDED_KEYS that one lacks and the other has at its old value."""
+    def without_added(c):
+        c = json.loads(json.dumps(c))
+        for (section, key), old in ADDED_KEYS.items():
+            if section in c and c[section].get(key, old) == old:
+                c[section].pop(key, None)
+        return c
+    return without_added(recorded) == without_added(case)
+
+
 def append(R, S, run, status, start, end, wall, threads, commit, case_path, *options):
     prov_path = os.path.join(R, "provenance.json")
     prov = read_provenance(prov_path)
@@ -116,7 +134,7 @@ def append(R, S, run, status, start, end, wall, threads, commit, case_path, *opt
         prov = {"format": "ice-fdem-ensemble-run", "run": run, "elements": case["mesh"]["elements"],
                 "seed": case["mesh"]["seed"], "case_file": case_file(case_path), "sets": sets(list(options)),
                 "dt_s": case["time"]["dt"], "resolved_case": case, "status": "running", "stretches": []}
-    elif prov["resolved_case"] != case:
+    elif not same_case(prov["resolved_case"], case):
         fail("the stretch's resolved case differs from provenance.json's: not the same run")
 
     header, rows = read_record(os.path.join(S, "fl.csv"))

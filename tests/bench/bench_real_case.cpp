@@ -2,8 +2,11 @@
 // Saarinen run (at L = 2, 7.35 or 11.29 m: tests/bench/real_case.sh makes them)
 // stepped on for a while, timed per stage, with the contact counts per step.
 //
-//   bench_real_case CHECKPOINT [STEPS] [THREADS] [DT]     (defaults 5000, 1, the run's dt)
+//   bench_real_case CHECKPOINT [STEPS] [THREADS] [DT] [REFRESH]
+//                                      (defaults 5000, 1, the run's dt, the run's refresh)
 //
+// REFRESH sets contact.overlap_refresh_steps (DT 0: the run's dt); the
+// scene starts with no kept overlaps, so its first exact step sets them.
 // DT [s] steps the scene at another time step than its run's (a stability
 // probe: the velocities are taken as they are, half a step of the old dt
 // behind); the counts say whether contact pairs chattered (the watch of
@@ -44,8 +47,8 @@ std::uint64_t checksum(const State& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 5) {
-    std::cerr << "usage: bench_real_case CHECKPOINT [STEPS] [THREADS] [DT]\n";
+  if (argc < 2 || argc > 6) {
+    std::cerr << "usage: bench_real_case CHECKPOINT [STEPS] [THREADS] [DT] [REFRESH]\n";
     return 2;
   }
   const std::string path = argv[1];
@@ -56,8 +59,12 @@ int main(int argc, char** argv) {
     auto [m, s] = bench::load_checkpoint_scene(path);
     if (argc > 4) {
       const double dt = std::stod(argv[4]);
-      if (!(dt > 0.0)) throw std::invalid_argument("DT must be positive");
-      m.dt = dt;
+      if (!(dt >= 0.0)) throw std::invalid_argument("DT must be positive (0: the run's)");
+      if (dt > 0.0) m.dt = dt;
+    }
+    if (argc > 5) {
+      m.contact.overlap_refresh_steps = std::stoi(argv[5]);
+      if (m.contact.overlap_refresh_steps < 1) throw std::invalid_argument("REFRESH must be at least 1");
     }
     const double t0 = s.time, L0 = s.pushed_length;
     std::int64_t intact = 0;
@@ -82,15 +89,17 @@ int main(int argc, char** argv) {
     for (double t : w.stage_seconds) total += t;
     std::printf("{\"checkpoint\": \"%s\", \"t_s\": %.4f, \"L_m\": %.4f, \"bodies\": %d, \"beams\": %d, \"unbroken_beams\": %lld,\n",
                 path.c_str(), t0, L0, m.body_count(), m.beam_count(), static_cast<long long>(intact));
+    std::printf(" \"overlap_refresh_steps\": %d,", m.contact.overlap_refresh_steps);
     std::printf(" \"threads\": %d, \"dt_s\": %.6g, \"steps\": %ld, \"steps_per_s\": %.1f, \"ms_per_step\": %.4f,\n", threads,
                 m.dt, steps, n / wall, 1e3 * wall / n);
     std::printf(" \"most_chattering_pairs\": %lld, \"energy_residual_change_J\": %.6g,\n",
                 static_cast<long long>(w.contact.most_chattering_pairs), s.energy.residual - residual_before);
     std::printf(" \"per_step\": {\"candidates\": %.1f, \"sphere_rejects\": %.1f, \"plane_rejects\": %.1f, \"clipped\": %.1f, "
-                "\"touching\": %.1f, \"rebuilds\": %.4f},\n",
+                "\"touching\": %.1f, \"predicted\": %.1f, \"rebuilds\": %.4f},\n",
                 candidates / n, (w.contact.sphere_rejects - before.sphere_rejects) / n,
                 (w.contact.plane_rejects - before.plane_rejects) / n, (w.contact.clipped - before.clipped) / n,
-                (w.contact.touching - before.touching) / n, (w.contact.rebuilds - before.rebuilds) / n);
+                (w.contact.touching - before.touching) / n, (w.contact.predicted - before.predicted) / n,
+                (w.contact.rebuilds - before.rebuilds) / n);
     std::printf(" \"stage_share\": {");
     bool first = true;
     for (int k = 0; k < stage_count; ++k) {

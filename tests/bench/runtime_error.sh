@@ -2,7 +2,7 @@
 # `make runtime-error`: run time against error. The analytic verification
 # scenarios at a sweep of time step, element size and Verlet skin
 # (bench_runtime_error), and the Saarinen validation case over a shortened
-# horizon at a sweep of time step and skin, on three tessellation seeds
+# horizon at a sweep of time step, skin and overlap refresh, on three tessellation seeds
 # each: max and mean line load and the number of peak events (icefl) against
 # a reference at the finest time step, with the spread between seeds as the
 # yardstick. Writes OUT/table.md and OUT/runtime_error.png (error against
@@ -17,6 +17,8 @@
 # Saarinen horizon [s]: 40, L = 2 m), SEEDS ("1 2 3"), DTS (time steps [s];
 # the first is the reference: "5e-5 1e-4 1.3e-4 1.5e-4"), SKINS (contact.skin
 # [m] at the case's time step; 0 is the derived default: "0 0.01 0.06"),
+# REFRESHES (contact.overlap_refresh_steps at the case's time step; 1 is
+# the default, every overlap exact: "1 4"),
 # RUNS (the Saarinen runs' folder: cases/saarinen2000/runtime-error, which is
 # committed, so an interrupted sweep continues from a clone on any machine;
 # OUT/saarinen with QUICK=1). A run already in RUNS is reused. Each run keeps
@@ -37,6 +39,7 @@ if [ -n "${QUICK:-}" ]; then
   SEEDS=${SEEDS:-1 2}
   DTS=${DTS:-5e-5 1e-4}
   SKINS=${SKINS:-0 0.06}
+  REFRESHES=${REFRESHES:-1 4}
   QUICK_FLAG=--quick
 else
   OUT=${OUT:-out/runtime-error}
@@ -45,6 +48,7 @@ else
   SEEDS=${SEEDS:-1 2 3}
   DTS=${DTS:-5e-5 1e-4 1.3e-4 1.5e-4}
   SKINS=${SKINS:-0 0.01 0.06}
+  REFRESHES=${REFRESHES:-1 4}
   QUICK_FLAG=
 fi
 mkdir -p "$OUT" "$RUNS"
@@ -57,22 +61,28 @@ mv "$OUT/analytic.jsonl.partial" "$OUT/analytic.jsonl"
 COMMIT=$("$BIN/icesim" --version | sed -n 's/.*commit \([^ ]*\).*/\1/p')
 MACHINE="$(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1)"
 
-# One Saarinen run: seed, dt, skin -> a JSON line (its CPU time and icefl's
-# statistics). Made in OUT/scratch, its result.json moved into RUNS when complete.
+# One Saarinen run: seed, dt, skin, refresh -> a JSON line (its CPU time and
+# icefl's statistics). Made in OUT/scratch, its result.json moved into RUNS
+# when complete. (The runs at refresh 1 keep the names they had before the
+# refresh was swept.)
 saarinen_run() {
-  local seed=$1 dt=$2 skin=$3
-  local dir="$RUNS/until$UNTIL-dt$dt-skin$skin-s$seed"
+  local seed=$1 dt=$2 skin=$3 refresh=$4
+  local name="dt$dt-skin$skin-s$seed"
+  [ "$refresh" = 1 ] || name="dt$dt-skin$skin-refresh$refresh-s$seed"
+  local dir="$RUNS/until$UNTIL-$name"
   if [ ! -f "$dir/result.json" ]; then
     local final=$dir load
-    dir="$OUT/scratch/dt$dt-skin$skin-s$seed"
+    dir="$OUT/scratch/$name"
     rm -rf "$dir" && mkdir -p "$dir"
     load=$(cut -d ' ' -f 1 /proc/loadavg)
     /usr/bin/time -f '%U %S' -o "$dir/time.txt" \
       "$BIN/icesim" "$CASE" -o "$dir/run.h5" --until "$UNTIL" --threads 1 -q \
-      --set "mesh.seed=$seed" --set "time.dt=$dt" --set "contact.skin=$skin" --set output.checkpoint_interval=1e9
+      --set "mesh.seed=$seed" --set "time.dt=$dt" --set "contact.skin=$skin" \
+      --set "contact.overlap_refresh_steps=$refresh" --set output.checkpoint_interval=1e9
     "$BIN/icefl" "$dir/run.h5" -o "$dir/fl.csv" --stats --events > "$dir/icefl.log"
     "$BIN/icefl" "$dir/run.h5" -o "$dir/filtered.csv" --stats --lowpass "$LOWPASS_HZ" >> "$dir/icefl.log"
-    python3 - "$dir" "$seed" "$dt" "$skin" "$COMMIT" "$MACHINE" "$load" "$(cut -d ' ' -f 1 /proc/loadavg)" "$LOWPASS_HZ" <<'EOF'
+    python3 - "$dir" "$seed" "$dt" "$skin" "$COMMIT" "$MACHINE" "$load" "$(cut -d ' ' -f 1 /proc/loadavg)" "$LOWPASS_HZ" \
+      "$refresh" <<'EOF'
 import hashlib, json, sys
 d, seed, dt, skin = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
 user, system = map(float, open(d + "/time.txt").read().split()[-2:])
@@ -80,7 +90,8 @@ st = json.load(open(d + "/fl.stats.json"))
 filtered = json.load(open(d + "/filtered.stats.json"))
 with open(d + "/fl.csv", "rb") as f:
     record = hashlib.sha256(f.read()).hexdigest()
-json.dump({"seed": seed, "dt_s": dt, "skin_m": skin, "cpu_s": user + system,
+json.dump({"seed": seed, "dt_s": dt, "skin_m": skin, "overlap_refresh_steps": int(sys.argv[10]),
+           "cpu_s": user + system,
            "max_line_load_kN_per_m": st["max_line_load_kN_per_m"],
            "max_line_load_filtered_kN_per_m": filtered["max_line_load_kN_per_m"],
            "lowpass_Hz": float(sys.argv[9]),
@@ -100,10 +111,14 @@ EOF
 echo "runtime-error: Saarinen case to t = $UNTIL s, seeds $SEEDS -> $OUT/saarinen.jsonl"
 : > "$OUT/saarinen.jsonl.partial"
 for seed in $SEEDS; do
-  for dt in $DTS; do saarinen_run "$seed" "$dt" 0 >> "$OUT/saarinen.jsonl.partial"; done
+  for dt in $DTS; do saarinen_run "$seed" "$dt" 0 1 >> "$OUT/saarinen.jsonl.partial"; done
   for skin in $SKINS; do
     [ "$skin" = 0 ] && continue  # the default skin ran above, at the case's dt
-    saarinen_run "$seed" "$CASE_DT" "$skin" >> "$OUT/saarinen.jsonl.partial"
+    saarinen_run "$seed" "$CASE_DT" "$skin" 1 >> "$OUT/saarinen.jsonl.partial"
+  done
+  for refresh in $REFRESHES; do
+    [ "$refresh" = 1 ] && continue  # (likewise)
+    saarinen_run "$seed" "$CASE_DT" 0 "$refresh" >> "$OUT/saarinen.jsonl.partial"
   done
 done
 mv "$OUT/saarinen.jsonl.partial" "$OUT/saarinen.jsonl"

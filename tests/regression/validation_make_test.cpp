@@ -195,3 +195,40 @@ TEST_CASE("ensemble.sh: a run named freely, given by its case file and options, 
   CHECK(no_case.output == "ensemble: other: no case file 'no_such_case.json'\n");
   CHECK_FALSE(fs::exists(dir.path / "results/other"));
 }
+
+TEST_CASE("ensemble.sh: a run begun before a case key was added goes on with the key at its old value, not another",
+          "[regression][validation]") {
+  // Runs of the ensemble span commits: a stretch by code that has a new
+  // case key (provenance.py's ADDED_KEYS, here contact.overlap_refresh_steps)
+  // continues a run whose first stretches resolved the case without it, if
+  // the key has the value that behaves as the old code did; with another
+  // value it is another run.
+  TempDir dir("ice_validation_added_");
+  const std::string env = "cd " + std::string(ICE_SOURCE_DIR) + " && env RESULTS=" + (dir.path / "results").string() +
+                          " WORK=" + (dir.path / "work").string() + " BIN=" + ICE_BINARY_DIR + "/bin bash " +
+                          "cases/saarinen2000/ensemble.sh ";
+  const std::string options = " cases/saarinen2000/case.json --set mesh.elements=60";
+  // The first stretch, its resolved case then made as an older commit's (without the key).
+  auto start_old_run = [&](const std::string& run, const std::string& sets) {
+    const CommandResult first = run_command("export UNTIL=0.1 && " + env + run + " 0 1" + options + sets);
+    INFO(first.output);
+    REQUIRE(first.status == 0);
+    const fs::path prov = dir.path / "results" / run / "provenance.json";
+    REQUIRE(run_command("python3 -c \"import json, sys; p = json.load(open(sys.argv[1])); "
+                        "del p['resolved_case']['contact']['overlap_refresh_steps']; "
+                        "json.dump(p, open(sys.argv[1], 'w'), indent=2)\" " + prov.string()).status == 0);
+    REQUIRE(read(prov).find("\"overlap_refresh_steps\":") == std::string::npos);
+  };
+  start_old_run("old", "");
+  const CommandResult same = run_command("export UNTIL=0.2 && " + env + "old 0 1" + options);
+  INFO(same.output);
+  CHECK(same.status == 0);
+  CHECK(last_time(dir.path / "results/old/record.csv") == "0.2");
+
+  start_old_run("other", " --set contact.overlap_refresh_steps=4");
+  const CommandResult other = run_command("export UNTIL=0.2 && " + env + "other 0 1" + options +
+                                          " --set contact.overlap_refresh_steps=4");
+  CHECK(other.status != 0);
+  CHECK(other.output.find("not the same run") != std::string::npos);
+  CHECK(last_time(dir.path / "results/other/record.csv") == "0.1");
+}

@@ -14,7 +14,12 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "contact_support.hpp"
+#include "ice/checkpoint.hpp"
 
 using namespace ice;
 using namespace ice::contact_test;
@@ -50,6 +55,33 @@ void check_stacked(const Model& m, const State& s) {
   INFO("resting heights [m]:" << heights);
   CHECK(z[0] > 0.4 * thickness);  // the lowest block still above the floor's surface
   for (std::size_t k = 1; k < z.size(); ++k) CHECK(z[k] - z[k - 1] > 0.5 * thickness);  // none sunk by over h / 2
+}
+
+bool same_vec(const Vec3& x, const Vec3& y) { return std::memcmp(x.data(), y.data(), sizeof(Vec3)) == 0; }
+bool same_num(double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; }
+
+// Two runs of the same drop have the same bodies, pair histories and
+// crushing work to the bit.
+void check_same_bits(const Model& m, const State& x, const State& y) {
+  bool same_bodies = true;
+  for (int i = 0; i < m.body_count(); ++i)
+    same_bodies = same_bodies && same_vec(x.position[i], y.position[i]) && same_vec(x.velocity[i], y.velocity[i]) &&
+                  same_vec(x.angular_velocity[i], y.angular_velocity[i]) &&
+                  std::memcmp(x.orientation[i].coeffs().data(), y.orientation[i].coeffs().data(),
+                              4 * sizeof(double)) == 0;
+  CHECK(same_bodies);
+  REQUIRE(x.contacts.size() == y.contacts.size());
+  bool same_history = true;
+  for (std::size_t k = 0; k < x.contacts.size(); ++k) {
+    const ContactPair &p = x.contacts[k], &q = y.contacts[k];
+    same_history = same_history && p.a == q.a && p.b == q.b && p.cut_body == q.cut_body &&
+                   same_vec(p.cut_normal, q.cut_normal) && same_num(p.cut_offset, q.cut_offset) &&
+                   same_vec(p.tangential_spring, q.tangential_spring) && same_num(p.plastic_volume, q.plastic_volume) &&
+                   same_num(p.elastic_energy, q.elastic_energy) && p.steps_since_exact == q.steps_since_exact &&
+                   same_num(p.reference_volume, q.reference_volume);
+  }
+  CHECK(same_history);
+  CHECK(same_num(x.energy.contact_plastic, y.energy.contact_plastic));
 }
 
 }  // namespace
@@ -103,25 +135,35 @@ TEST_CASE("contact: the crushed-only witnesses change no bit of a drop", "[verif
   INFO("steps of crushed-only pairs proved by a witness: " << w_with.contact.witnessed);
   CHECK(w_with.contact.witnessed > 100);
   CHECK(w_without.contact.witnessed == 0);
-  auto same_vec = [](const Vec3& x, const Vec3& y) { return std::memcmp(x.data(), y.data(), sizeof(Vec3)) == 0; };
-  auto same_num = [](double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; };
-  bool same_bodies = true;
-  for (int i = 0; i < m.body_count(); ++i)
-    same_bodies = same_bodies && same_vec(with.position[i], without.position[i]) &&
-                  same_vec(with.velocity[i], without.velocity[i]) &&
-                  same_vec(with.angular_velocity[i], without.angular_velocity[i]) &&
-                  std::memcmp(with.orientation[i].coeffs().data(), without.orientation[i].coeffs().data(),
-                              4 * sizeof(double)) == 0;
-  CHECK(same_bodies);
-  REQUIRE(with.contacts.size() == without.contacts.size());
-  bool same_history = true;
-  for (std::size_t k = 0; k < with.contacts.size(); ++k) {
-    const ContactPair &x = with.contacts[k], &y = without.contacts[k];
-    same_history = same_history && x.a == y.a && x.b == y.b && x.cut_body == y.cut_body &&
-                   same_vec(x.cut_normal, y.cut_normal) && same_num(x.cut_offset, y.cut_offset) &&
-                   same_vec(x.tangential_spring, y.tangential_spring) && same_num(x.plastic_volume, y.plastic_volume) &&
-                   same_num(x.elastic_energy, y.elastic_energy);
-  }
-  CHECK(same_history);
-  CHECK(same_num(with.energy.contact_plastic, without.energy.contact_plastic));
+  check_same_bits(m, with, without);
+}
+
+TEST_CASE("contact: with overlaps updated between exact ones, a restart continues a drop bit for bit",
+          "[verification][contact]") {
+  // contact.overlap_refresh_steps = 4: the pairs' last exact overlaps are
+  // part of the State, so a run resumed from a checkpoint taken between two
+  // exact steps (the Workspace rebuilt) goes on as if never stopped; and the
+  // blocks still come to rest stacked.
+  Model m = drop_model(6, 0.3);
+  m.contact.overlap_refresh_steps = 4;
+  State straight = initial_state(m);
+  Workspace w;
+  for (int k = 0; k < 3000; ++k) step(m, straight, w);
+  INFO("pair-steps with an updated overlap: " << w.contact.predicted << " of " << w.contact.clipped);
+  CHECK(w.contact.predicted > w.contact.clipped / 4);  // (the updates are used: a restart must keep them)
+  check_stacked(m, straight);
+
+  State first = initial_state(m);
+  Workspace w_first;
+  for (int k = 0; k < 1501; ++k) step(m, first, w_first);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("ice_drop_" + std::to_string(getpid()) + ".ckpt.h5")).string();
+  CheckpointInfo info;
+  info.dt = m.dt;
+  write_checkpoint(path, first, info);
+  State resumed = read_checkpoint(path, m);
+  std::filesystem::remove(path);
+  Workspace w_resumed;
+  for (int k = 1501; k < 3000; ++k) step(m, resumed, w_resumed);
+  check_same_bits(m, straight, resumed);
 }

@@ -147,6 +147,7 @@ struct ContactWorkspace {
   std::int64_t rebuilds = 0;
   std::int64_t sphere_rejects = 0, plane_rejects = 0, clipped = 0, touching = 0;
   std::int64_t witnessed = 0;  // of the clipped: crushed-only pairs proved so by their witness
+  std::int64_t predicted = 0;  // of the clipped: overlaps updated from the last exact one (no kernel call)
   // Pairs whose normal relative speed (above chatter_speed_floor) has
   // flipped sign at every one of the last chatter_flip_steps steps: the
   // signature of a contact graph stepped beyond its stable limit

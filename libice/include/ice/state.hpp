@@ -31,6 +31,19 @@ struct ContactPair {
   double cut_offset = 0.0;
   bool cut_moved = false;                 // the cut moved at the previous step
   bool touching = false;
+  // A crushed pair's last exact overlap, for the steps that update it from
+  // the bodies' motion (ContactParams::overlap_refresh_steps > 1;
+  // docs/theory.md, "Overlaps between exact steps"): steps since it (-1:
+  // none, the next overlap is exact), its volume, area, area vector S_A and
+  // area moment M_A (world frame), its centroid in a's and b's body frames
+  // and the bodies' orientations then.
+  std::int32_t steps_since_exact = -1;
+  double reference_volume = 0.0;          // [m^3]
+  double reference_area = 0.0;            // [m^2]
+  Vec3 reference_area_vector = Vec3::Zero();  // [m^2]
+  Vec3 reference_area_moment = Vec3::Zero();  // [m^3]
+  Vec3 reference_point_a = Vec3::Zero(), reference_point_b = Vec3::Zero();  // [m]
+  Quat reference_orientation_a = Quat::Identity(), reference_orientation_b = Quat::Identity();
 };
 
 // Energy ledger [J]: stored terms are current values, dissipated and work

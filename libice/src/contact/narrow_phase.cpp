@@ -8,7 +8,9 @@
 // this step only), and only then the exact overlap polyhedron (intersect,
 // or intersect_cut for a crushed pair). The first three only reject pairs
 // that are certainly apart (by a margin), so the forces depend on the State
-// alone, never on the cache.
+// alone, never on the cache. With ContactParams::overlap_refresh_steps > 1,
+// a crushed pair's overlap between exact ones is updated from the last
+// exact one (kept in its history, so also a function of the State).
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -161,8 +163,61 @@ void order_live_candidates(ContactWorkspace& cw) {
 
 // Counts of the narrow loop (ContactWorkspace's statistics).
 struct NarrowCounts {
-  std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0;
+  std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0, predicted = 0;
 };
+
+// The overlap of a crushed pair from its last exact one, to first order in
+// the bodies' motion since (docs/theory.md, "Overlaps between exact
+// steps"): dV = -S_A . (d_b - d_a) - M_A . (theta_b - theta_a), with d the
+// displacements of the reference centroid carried by each body and theta
+// their turns; the centroid moves with the bodies, the area vector turns
+// with the crushed body and the area is kept. False when the overlap must
+// be exact: an uncut pair (its overlap, an edge or a corner, grows faster
+// than linearly with the approach: the update would lag it, one way),
+// no reference, a reference refresh - 1 steps old, or an update that would
+// separate the pair or crush it (either changes the overlap's shape, which
+// the update does not follow).
+bool predicted_overlap(const Model& m, const State& s, const ContactCoefficients& c, const ContactPair& h,
+                       Overlap& o) {
+  if (h.cut_body < 0 || h.steps_since_exact < 0 || h.steps_since_exact + 1 >= m.contact.overlap_refresh_steps)
+    return false;
+  const int a = h.a, b = h.b;
+  const Quat turn_a = s.orientation[a] * h.reference_orientation_a.conjugate();
+  const Quat turn_b = s.orientation[b] * h.reference_orientation_b.conjugate();
+  const Vec3 ca = s.position[a] + s.orientation[a] * h.reference_point_a;
+  const Vec3 cb = s.position[b] + s.orientation[b] * h.reference_point_b;
+  // (the relative turn's rotation vector to first order, 2 x its
+  // quaternion's vector part, of either sign of the quaternion)
+  const Quat relative = turn_b * turn_a.conjugate();
+  const Vec3 theta = (relative.w() < 0.0 ? -2.0 : 2.0) * relative.vec();
+  const double volume = h.reference_volume - h.reference_area_vector.dot(cb - ca) - h.reference_area_moment.dot(theta);
+  if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * h.reference_area) return false;
+  const Quat& turn = h.cut_body == 0 ? turn_a : turn_b;
+  o.volume = volume;
+  o.centroid = 0.5 * (ca + cb);
+  o.area_vector_a = turn * h.reference_area_vector;
+  o.area_moment_a = turn * h.reference_area_moment;
+  o.area = h.reference_area;
+  return true;
+}
+
+// Keeps overlap o, exact at this step, as a crushed pair's reference (or
+// none: for an uncut pair, and when the pair crushes, as its cut moves).
+void keep_reference(const State& s, const Overlap& o, bool yielded, ContactPair& h) {
+  if (yielded || o.empty() || h.cut_body < 0) {
+    h.steps_since_exact = -1;
+    return;
+  }
+  h.steps_since_exact = 0;
+  h.reference_volume = o.volume;
+  h.reference_area = o.area;
+  h.reference_area_vector = o.area_vector_a;
+  h.reference_area_moment = o.area_moment_a;
+  h.reference_orientation_a = s.orientation[h.a];
+  h.reference_orientation_b = s.orientation[h.b];
+  h.reference_point_a = s.orientation[h.a].conjugate() * (o.centroid - s.position[h.a]);
+  h.reference_point_b = s.orientation[h.b].conjugate() * (o.centroid - s.position[h.b]);
+}
 
 // One live candidate k: its exact overlap, its provisional force
 // (pair_force) and, when it yields, the crushed body's new cut (crush): into
@@ -209,7 +264,10 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
   // The elastic overlap: with the crushed body's cut applied, if any.
   Overlap o;
   bool only_crushed = false;  // the bodies overlap, but not beyond the cut
-  if (h.cut_body >= 0) {
+  const bool predicted = predicted_overlap(m, s, c, h, o);
+  if (predicted) {
+    ++count.predicted;
+  } else if (h.cut_body >= 0) {
     const bool cut_a = h.cut_body == 0;
     const int cb = cut_a ? a : b;
     const Mat3 R = s.orientation[cb].toRotationMatrix();
@@ -268,6 +326,8 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
   ContactPair provisional = h;
   slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
   if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
+  if (predicted) ++h.steps_since_exact;
+  else if (m.contact.overlap_refresh_steps > 1) keep_reference(s, o, slot.result.yielded, h);
   slot.overlap = o;
   slot.active = 1;
   cw.slot_active[k] = 1;
@@ -307,6 +367,7 @@ void narrow_loop(const Model& m, const State& s, ContactWorkspace& cw) {
     cw.clipped += share.value.clipped;
     cw.touching += share.value.touching;
     cw.witnessed += share.value.witnessed;
+    cw.predicted += share.value.predicted;
   }
 }
 

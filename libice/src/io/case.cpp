@@ -31,7 +31,8 @@ const char* const defaults_text = R"({
             "calibrate": false, "fracture": true},
   "contact": {"enabled": true, "normal_stiffness": 0.0, "contact_length": 0.0, "damping_ratio": 0.75,
               "normal_damping": 0.0, "plastic_limit": 40.0e3, "tangential_stiffness": 0.0,
-              "tangential_damping": 0.0, "friction_ice_ice": 0.34, "friction_ice_structure": 0.07, "skin": 0.0},
+              "tangential_damping": 0.0, "friction_ice_ice": 0.34, "friction_ice_structure": 0.07, "skin": 0.0,
+              "overlap_refresh_steps": 1},
   "water": {"enabled": true, "density": 1000.0, "drag_coefficient": 1.0, "surface_z": 0.0},
   "gravity": 9.81,
   "time": {"dt": "auto", "safety_factor": 0.5, "duration": 330.0},
@@ -368,6 +369,7 @@ Case parse_case(const std::string& json_text, const std::vector<std::string>& se
   ct.friction_ice_ice = c.non_negative(r, "contact.friction_ice_ice", "friction coefficient");
   ct.friction_ice_structure = c.non_negative(r, "contact.friction_ice_structure", "friction coefficient");
   ct.skin = c.non_negative(r, "contact.skin", "Verlet skin [m] (0: derived)");
+  ct.overlap_refresh_steps = c.integer(r, "contact.overlap_refresh_steps", 1, "steps between exact overlaps");
 
   WaterParams& w = k.water;
   w.enabled = r["water"]["enabled"];

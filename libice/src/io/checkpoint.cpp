@@ -1,6 +1,8 @@
 // Checkpoint file: every State field at full precision.
 #include "ice/checkpoint.hpp"
 
+#include <algorithm>
+
 #include "ice/run_file.hpp"
 #include "ice/util/atomic_file.hpp"
 #include "ice/util/h5.hpp"
@@ -22,6 +24,9 @@ std::vector<Vec3> vec3s(const std::vector<double>& v) {
   return out;
 }
 hsize_t rows(size_t n) { return static_cast<hsize_t>(n); }
+
+// Values per contact pair in /state/contact_reference (write_checkpoint).
+constexpr size_t reference_columns = 22;
 
 }  // namespace
 
@@ -78,6 +83,26 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
     f.write("/state/contact_cut_body", cut_body, {nc});
     // cut_normal x, y, z, cut_offset
     f.write("/state/contact_cut", cut, {nc, 4});
+    // The pairs' last exact overlaps, written only when a run keeps them
+    // (contact.overlap_refresh_steps > 1).
+    const bool references = std::any_of(s.contacts.begin(), s.contacts.end(),
+                                        [](const ContactPair& c) { return c.steps_since_exact >= 0; });
+    if (references) {
+      std::vector<std::int32_t> steps;
+      std::vector<double> ref;
+      for (const auto& c : s.contacts) {
+        steps.push_back(c.steps_since_exact);
+        ref.insert(ref.end(), {c.reference_volume, c.reference_area});
+        for (const Vec3* v : {&c.reference_area_vector, &c.reference_area_moment, &c.reference_point_a, &c.reference_point_b})
+          ref.insert(ref.end(), {v->x(), v->y(), v->z()});
+        for (const Quat* q : {&c.reference_orientation_a, &c.reference_orientation_b})
+          ref.insert(ref.end(), {q->w(), q->x(), q->y(), q->z()});
+      }
+      f.write("/state/contact_reference_steps", steps, {nc});
+      // volume, area, area vector, area moment, centroid in a and in b (x, y, z each),
+      // orientation of a and of b (w, x, y, z each)
+      f.write("/state/contact_reference", ref, {nc, reference_columns});
+    }
     f.write("/state/external_force", flat(s.external_force), {rows(s.external_force.size()), 3});
     f.write("/state/external_torque", flat(s.external_torque), {rows(s.external_torque.size()), 3});
     f.write("/state/structure_force", flat(s.structure_force), {rows(s.structure_force.size()), 3});
@@ -145,6 +170,26 @@ State read_checkpoint(const std::string& path, const Model& m) {
     c.cut_normal = Vec3(cut.at(4 * k), cut.at(4 * k + 1), cut.at(4 * k + 2));
     c.cut_offset = cut.at(4 * k + 3);
     s.contacts.push_back(c);
+  }
+  if (f.exists("/state/contact_reference_steps")) {
+    const auto steps = f.read<std::int32_t>("/state/contact_reference_steps");
+    const auto ref = f.read<double>("/state/contact_reference");
+    if (steps.size() != s.contacts.size() || ref.size() != steps.size() * reference_columns)
+      throw Error("checkpoint '" + path + "': the contact references do not match its " +
+                  std::to_string(s.contacts.size()) + " contact pairs");
+    for (size_t k = 0; k < steps.size(); ++k) {
+      ContactPair& c = s.contacts[k];
+      const double* r = &ref[k * reference_columns];
+      c.steps_since_exact = steps[k];
+      c.reference_volume = r[0];
+      c.reference_area = r[1];
+      c.reference_area_vector = Vec3(r[2], r[3], r[4]);
+      c.reference_area_moment = Vec3(r[5], r[6], r[7]);
+      c.reference_point_a = Vec3(r[8], r[9], r[10]);
+      c.reference_point_b = Vec3(r[11], r[12], r[13]);
+      c.reference_orientation_a = Quat(r[14], r[15], r[16], r[17]);
+      c.reference_orientation_b = Quat(r[18], r[19], r[20], r[21]);
+    }
   }
   s.structure_force = vec3s(f.read<double>("/state/structure_force"));
   s.structure_moment = vec3s(f.read<double>("/state/structure_moment"));

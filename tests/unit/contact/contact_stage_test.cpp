@@ -1,7 +1,7 @@
 // Broad phase + narrow phase + gather on small hand-built scenes: the pairs
 // found equal a brute-force search, forces balance, structure loads are the
 // reaction of the ice, bonded pairs do not contact, results do not depend
-// on the thread count.
+// on the thread count, overlaps between exact ones follow the motion.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -170,12 +170,16 @@ TEST_CASE("bonded pairs do not contact until their beam breaks") {
 }
 
 TEST_CASE("same bits for one, two and three threads") {
-  // (three: more thread shares than this machine's cores, and an odd split)
-  auto run = [](int threads) {
+  // (three: more thread shares than this machine's cores, and an odd split;
+  // with every overlap exact, and with overlaps updated between exact ones)
+  const int refresh = GENERATE(1, 3);
+  CAPTURE(refresh);
+  auto run = [refresh](int threads) {
     omp_set_num_threads(threads);
     Model m;
     State s;
     random_pile(m, s, 200, 5);
+    m.contact.overlap_refresh_steps = refresh;
     Workspace w;
     size_workspace(m, w);
     for (int i = 0; i < m.body_count(); ++i)
@@ -195,6 +199,7 @@ TEST_CASE("same bits for one, two and three threads") {
     out.push_back(s.energy.friction);
     out.push_back(s.energy.contact_damping);
     out.push_back(s.energy.contact_plastic);
+    CHECK((w.contact.predicted > 0) == (refresh > 1));
     return out;
   };
   const int saved = omp_get_max_threads();
@@ -366,4 +371,120 @@ TEST_CASE("a crushed flat is cut parallel to the face that presses on it") {
   CHECK(std::abs(std::abs(normal.z()) - 1.0) < 1e-12);
   CHECK(std::abs(normal.x()) < 1e-12);
   CHECK(std::abs(normal.y()) < 1e-12);
+}
+
+namespace {
+
+// A fixed floor (the box from (-1, -1, -0.5) m to floor_top, its top at
+// z = 0) and a 0.2 x 0.2 x 0.045 m block turned by `tilt`, its lowest vertex
+// at (x, y) and `depth` yield depths (sigma_p / k_n) into the floor, the
+// validation case's contact coefficients; the block crushed by a cut
+// `cut_depth` yield depths below the floor's top at (x, y), turned by
+// `wedge` about x from the floor's face (the pair's history, as if it had
+// crushed there). Returns the block's index; the floor is body 0.
+int crushed_block_on_floor(Model& m, State& s, const Quat& tilt, const Vec3& floor_top, const Vec2& at,
+                           double depth, double cut_depth, double wedge) {
+  const int floor = put_body(m, s, ConvexPolyhedron::box(Vec3(-1, -1, -0.5), floor_top), 0.0, BodyKind::fixed,
+                             BodyRole::structure, 0);
+  m.structures.push_back(Structure{"floor", StructureType::wall, {floor}, 1.0});
+  const int block = put_body(m, s, ConvexPolyhedron::box(Vec3(-0.1, -0.1, -0.0225), Vec3(0.1, 0.1, 0.0225)), 930,
+                             BodyKind::driven, BodyRole::ice);  // its positions are prescribed
+  m.dt = 1e-5;
+  m.beam_material.youngs_modulus = 70e6;
+  m.ice_thickness = 0.045;
+  s.orientation[block] = tilt;
+  const ConvexPolyhedron tilted = m.shape[block].transformed(tilt.toRotationMatrix(), Vec3::Zero());
+  Vec3 lowest = tilted.vertices[0];
+  for (const Vec3& v : tilted.vertices)
+    if (v.z() < lowest.z()) lowest = v;
+  const ContactCoefficients c = contact_coefficients(m);
+  const double yield_depth = c.plastic_limit / c.normal_stiffness;
+  s.position[block] = Vec3(at.x(), at.y(), -depth * yield_depth) - lowest;
+  // The block keeps n . x <= e: what lies above the cut plane.
+  const Vec3 n = Eigen::AngleAxisd(wedge, Vec3::UnitX()) * Vec3(0, 0, -1);
+  const double e = n.dot(Vec3(at.x(), at.y(), -cut_depth * yield_depth));
+  ContactPair h;
+  h.a = floor, h.b = block;
+  h.cut_body = 1;
+  h.cut_normal = s.orientation[block].conjugate() * n;
+  h.cut_offset = e - n.dot(s.position[block]);
+  h.touching = true;
+  s.contacts = {h};
+  return block;
+}
+
+// Moves the block of crushed_block_on_floor by a turn about a point fixed
+// in it and a shift at each step, with contact.overlap_refresh_steps = 4:
+// the overlap is exact at steps 0, 4, 8 and updated from the last exact one
+// in between. The update's error is second order: a small part of the
+// volume's change since the exact step. The turn is about the block's
+// centroid, or (about_overlap) about the first exact overlap's centroid.
+void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool about_overlap, const Vec3& shift) {
+  m.contact.overlap_refresh_steps = 4;
+  Workspace w;
+  size_workspace(m, w);
+  auto exact = [&] {
+    const ConvexPolyhedron wa = m.shape[0].transformed(s.orientation[0].toRotationMatrix(), s.position[0]);
+    const ConvexPolyhedron wb = m.shape[block].transformed(s.orientation[block].toRotationMatrix(), s.position[block]);
+    const ContactPair& h = s.contacts.at(0);
+    Plane cut;
+    cut.normal = s.orientation[block] * h.cut_normal;
+    cut.offset = h.cut_offset + cut.normal.dot(s.position[block]);
+    return intersect_cut(wa, wb, cut, false);
+  };
+  double reference = 0.0;
+  Vec3 pivot = Vec3::Zero();  // in the block's frame
+  for (int k = 0; k < 9; ++k) {
+    CAPTURE(k);
+    const Overlap o = exact();  // (with the cut as the step finds it)
+    broad_phase(m, s, w);
+    contact_pipeline(m, s, w);
+    REQUIRE(w.contact.active_pairs.size() == 1);
+    const ContactSlot& slot = w.contact.slot[w.contact.active_pairs[0]];
+    REQUIRE_FALSE(slot.result.yielded);
+    REQUIRE(s.contacts.at(0).cut_body == 1);
+    if (k % 4 == 0) {
+      CHECK(w.contact.predicted == 3 * (k / 4));
+      CHECK(slot.overlap.volume == Approx(o.volume).epsilon(1e-12));
+      reference = o.volume;
+      if (k == 0 && about_overlap) pivot = s.orientation[block].conjugate() * (o.centroid - s.position[block]);
+    } else {
+      CHECK(w.contact.predicted == 3 * (k / 4) + k % 4);
+      const double change = o.volume - reference;
+      INFO("exact " << o.volume << " updated " << slot.overlap.volume << " reference " << reference);
+      CHECK(std::abs(change) > 0.002 * (k % 4) * reference);  // the motion matters ...
+      CHECK(std::abs(slot.overlap.volume - o.volume) < 0.02 * std::abs(change));  // ... and is followed
+      CHECK(slot.overlap.area == Approx(o.area).epsilon(0.05));
+      CHECK((slot.overlap.area_vector_a / slot.overlap.area).dot(o.area_vector_a / o.area) > 1.0 - 1e-6);
+    }
+    const Vec3 p = s.position[block] + s.orientation[block] * pivot;
+    s.position[block] = p + turn * (s.position[block] - p) + shift;
+    s.orientation[block] = (turn * s.orientation[block]).normalized();
+  }
+}
+
+}  // namespace
+
+TEST_CASE("between exact overlaps a crushed pair's overlap follows the bodies' motion to first order") {
+  // (docs/theory.md, "Overlaps between exact steps"; per step about 1 % of
+  // the overlap, as in a rubble pile's tail)
+  Model m;
+  State s;
+  SECTION("a cut corner next to the floor's edge, turned about the block's centroid and shifted: the area vector") {
+    // (the floor's side face at x = 0 is part of the overlap's surface)
+    const Quat tilt(Eigen::AngleAxisd(0.06, Vec3(1.0, 0.7, 0.2).normalized()));
+    const int block = crushed_block_on_floor(m, s, tilt, Vec3(0, 1, 0), Vec2(-3e-4, 0.0), 4.0, 0.8, 0.0);
+    check_overlap_updates(m, s, block, Quat(Eigen::AngleAxisd(4e-6, Vec3(0.3, -1.0, 0.5).normalized())), false,
+                          Vec3(4e-7, -3e-7, -1e-7));
+  }
+  SECTION("a wedge-shaped layer under a flat cut face, turned about the overlap's centroid: the area moment") {
+    // The block's bottom face 2 yield depths into the floor, its cut 0.8
+    // yield depths deep at y = -0.1 m and 0.41 at y = 0.1 m: the layer's
+    // volume centroid lies off its faces' centres, so a turn about it
+    // changes the volume, by M . theta, while the centroid stays.
+    const int block = crushed_block_on_floor(m, s, Quat::Identity(), Vec3(1, 1, 0), Vec2(-0.1, -0.1), 2.0, 0.8, 5e-5);
+    REQUIRE(s.position[block].head<2>().norm() < 1e-12);  // (the block centred on the floor)
+    check_overlap_updates(m, s, block, Quat(Eigen::AngleAxisd(4e-6, Vec3(1.0, 0.2, 0.0).normalized())), true,
+                          Vec3::Zero());
+  }
 }
