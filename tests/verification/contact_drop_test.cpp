@@ -77,10 +77,17 @@ void check_same_bits(const Model& m, const State& x, const State& y) {
     same_history = same_history && p.a == q.a && p.b == q.b && p.cut_body == q.cut_body &&
                    same_vec(p.cut_normal, q.cut_normal) && same_num(p.cut_offset, q.cut_offset) &&
                    same_vec(p.tangential_spring, q.tangential_spring) && same_num(p.plastic_volume, q.plastic_volume) &&
-                   same_num(p.elastic_energy, q.elastic_energy) && p.steps_since_exact == q.steps_since_exact &&
-                   same_num(p.reference_volume, q.reference_volume);
+                   same_num(p.elastic_energy, q.elastic_energy);
   }
   CHECK(same_history);
+  REQUIRE(x.contact_references.size() == y.contact_references.size());
+  bool same_references = true;
+  for (std::size_t k = 0; k < x.contact_references.size(); ++k) {
+    const ContactReference &p = x.contact_references[k], &q = y.contact_references[k];
+    same_references = same_references && p.steps_since_exact == q.steps_since_exact &&
+                      same_num(p.volume, q.volume) && same_vec(p.area_moment, q.area_moment);
+  }
+  CHECK(same_references);
   CHECK(same_num(x.energy.contact_plastic, y.energy.contact_plastic));
 }
 

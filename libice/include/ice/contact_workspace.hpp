@@ -74,6 +74,7 @@ struct ContactSlot {
   Overlap overlap;               // the elastic overlap (empty for a crushed-only pair)
   PairForce result;              // provisional (lagged damping) after contact_forces, final after contact_damping
   ContactPair history;           // before this step's update until contact_damping updates it
+  ContactReference reference;    // the pair's last exact overlap (only with overlap_refresh_steps > 1)
   std::uint8_t active = 0;       // touching this step (force may still be 0)
   // Kept across steps while the candidate list stands: proves cheaply that
   // a crushed pair still overlaps only in crushed volume (geometry.hpp).

@@ -31,19 +31,23 @@ struct ContactPair {
   double cut_offset = 0.0;
   bool cut_moved = false;                 // the cut moved at the previous step
   bool touching = false;
-  // A crushed pair's last exact overlap, for the steps that update it from
-  // the bodies' motion (ContactParams::overlap_refresh_steps > 1;
-  // docs/theory.md, "Overlaps between exact steps"): steps since it (-1:
-  // none, the next overlap is exact), its volume, area, area vector S_A and
-  // area moment M_A (world frame), its centroid in a's and b's body frames
-  // and the bodies' orientations then.
+};
+
+// A crushed pair's last exact overlap, for the steps that update it from
+// the bodies' motion (ContactParams::overlap_refresh_steps > 1;
+// docs/theory.md, "Overlaps between exact steps"): steps since it (-1:
+// none, the next overlap is exact), its volume, area, area vector S_A and
+// area moment M_A (world frame), its centroid in a's and b's body frames
+// and the bodies' orientations then. Apart from ContactPair so that runs
+// with every overlap exact do not carry it.
+struct ContactReference {
   std::int32_t steps_since_exact = -1;
-  double reference_volume = 0.0;          // [m^3]
-  double reference_area = 0.0;            // [m^2]
-  Vec3 reference_area_vector = Vec3::Zero();  // [m^2]
-  Vec3 reference_area_moment = Vec3::Zero();  // [m^3]
-  Vec3 reference_point_a = Vec3::Zero(), reference_point_b = Vec3::Zero();  // [m]
-  Quat reference_orientation_a = Quat::Identity(), reference_orientation_b = Quat::Identity();
+  double volume = 0.0;                    // [m^3]
+  double area = 0.0;                      // [m^2]
+  Vec3 area_vector = Vec3::Zero();        // [m^2]
+  Vec3 area_moment = Vec3::Zero();        // [m^3]
+  Vec3 point_a = Vec3::Zero(), point_b = Vec3::Zero();  // [m]
+  Quat orientation_a = Quat::Identity(), orientation_b = Quat::Identity();
 };
 
 // Energy ledger [J]: stored terms are current values, dissipated and work
@@ -85,6 +89,9 @@ struct State {
   std::int64_t broken_beams = 0;
 
   std::vector<ContactPair> contacts;
+  // One per contact pair, in the same order, when
+  // ContactParams::overlap_refresh_steps > 1; else empty.
+  std::vector<ContactReference> contact_references;
 
   // Loads on each structure (sum of contact forces on its bodies) [N], [N m]
   std::vector<Vec3> structure_force;

@@ -116,11 +116,14 @@ void store_pairs_and_structure_loads(const Model& m, State& s, ContactWorkspace&
   // The histories and stored energies copied in parallel, summed and loaded
   // onto the structures serially (the few pairs with a structure body).
   s.contacts.resize(nactive);
+  const bool references = m.contact.overlap_refresh_steps > 1;
+  s.contact_references.resize(references ? nactive : 0);
   cw.pair_energy.resize(nactive);
 #pragma omp parallel for schedule(static) if (nactive > parallel_pair_threshold)
   for (std::int64_t r = 0; r < nactive; ++r) {
     const ContactSlot& slot = cw.slot[cw.active_pairs[r]];
     s.contacts[r] = slot.history;
+    if (references) s.contact_references[r] = slot.reference;
     cw.pair_energy[r].stored = slot.result.stored;
   }
   double stored = 0.0;

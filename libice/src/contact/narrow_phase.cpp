@@ -84,7 +84,21 @@ void match_histories(State& s, ContactWorkspace& cw) {
   const std::int64_t ncand = static_cast<std::int64_t>(cw.candidates.size());
   // History of each candidate (both lists sorted by (a, b)).
   auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
-  if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) std::sort(s.contacts.begin(), s.contacts.end(), less);
+  if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) {
+    // (histories set by hand; their references, if any, follow them)
+    std::vector<std::size_t> order(s.contacts.size());
+    for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t i, std::size_t j) { return less(s.contacts[i], s.contacts[j]); });
+    std::vector<ContactPair> sorted;
+    for (std::size_t j : order) sorted.push_back(s.contacts[j]);
+    if (s.contact_references.size() == s.contacts.size()) {
+      std::vector<ContactReference> references;
+      for (std::size_t j : order) references.push_back(s.contact_references[j]);
+      s.contact_references = std::move(references);
+    }
+    s.contacts = std::move(sorted);
+  }
   cw.history_of.assign(ncand, -1);
   for (std::size_t i = 0, j = 0; i < cw.candidates.size() && j < s.contacts.size();) {
     const auto& p = cw.candidates[i];
@@ -178,45 +192,45 @@ struct NarrowCounts {
 // separate the pair or crush it (either changes the overlap's shape, which
 // the update does not follow).
 bool predicted_overlap(const Model& m, const State& s, const ContactCoefficients& c, const ContactPair& h,
-                       Overlap& o) {
-  if (h.cut_body < 0 || h.steps_since_exact < 0 || h.steps_since_exact + 1 >= m.contact.overlap_refresh_steps)
+                       const ContactReference& r, Overlap& o) {
+  if (h.cut_body < 0 || r.steps_since_exact < 0 || r.steps_since_exact + 1 >= m.contact.overlap_refresh_steps)
     return false;
   const int a = h.a, b = h.b;
-  const Quat turn_a = s.orientation[a] * h.reference_orientation_a.conjugate();
-  const Quat turn_b = s.orientation[b] * h.reference_orientation_b.conjugate();
-  const Vec3 ca = s.position[a] + s.orientation[a] * h.reference_point_a;
-  const Vec3 cb = s.position[b] + s.orientation[b] * h.reference_point_b;
+  const Quat turn_a = s.orientation[a] * r.orientation_a.conjugate();
+  const Quat turn_b = s.orientation[b] * r.orientation_b.conjugate();
+  const Vec3 ca = s.position[a] + s.orientation[a] * r.point_a;
+  const Vec3 cb = s.position[b] + s.orientation[b] * r.point_b;
   // (the relative turn's rotation vector to first order, 2 x its
   // quaternion's vector part, of either sign of the quaternion)
   const Quat relative = turn_b * turn_a.conjugate();
   const Vec3 theta = (relative.w() < 0.0 ? -2.0 : 2.0) * relative.vec();
-  const double volume = h.reference_volume - h.reference_area_vector.dot(cb - ca) - h.reference_area_moment.dot(theta);
-  if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * h.reference_area) return false;
+  const double volume = r.volume - r.area_vector.dot(cb - ca) - r.area_moment.dot(theta);
+  if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * r.area) return false;
   const Quat& turn = h.cut_body == 0 ? turn_a : turn_b;
   o.volume = volume;
   o.centroid = 0.5 * (ca + cb);
-  o.area_vector_a = turn * h.reference_area_vector;
-  o.area_moment_a = turn * h.reference_area_moment;
-  o.area = h.reference_area;
+  o.area_vector_a = turn * r.area_vector;
+  o.area_moment_a = turn * r.area_moment;
+  o.area = r.area;
   return true;
 }
 
 // Keeps overlap o, exact at this step, as a crushed pair's reference (or
 // none: for an uncut pair, and when the pair crushes, as its cut moves).
-void keep_reference(const State& s, const Overlap& o, bool yielded, ContactPair& h) {
+void keep_reference(const State& s, const Overlap& o, bool yielded, const ContactPair& h, ContactReference& r) {
   if (yielded || o.empty() || h.cut_body < 0) {
-    h.steps_since_exact = -1;
+    r.steps_since_exact = -1;
     return;
   }
-  h.steps_since_exact = 0;
-  h.reference_volume = o.volume;
-  h.reference_area = o.area;
-  h.reference_area_vector = o.area_vector_a;
-  h.reference_area_moment = o.area_moment_a;
-  h.reference_orientation_a = s.orientation[h.a];
-  h.reference_orientation_b = s.orientation[h.b];
-  h.reference_point_a = s.orientation[h.a].conjugate() * (o.centroid - s.position[h.a]);
-  h.reference_point_b = s.orientation[h.b].conjugate() * (o.centroid - s.position[h.b]);
+  r.steps_since_exact = 0;
+  r.volume = o.volume;
+  r.area = o.area;
+  r.area_vector = o.area_vector_a;
+  r.area_moment = o.area_moment_a;
+  r.orientation_a = s.orientation[h.a];
+  r.orientation_b = s.orientation[h.b];
+  r.point_a = s.orientation[h.a].conjugate() * (o.centroid - s.position[h.a]);
+  r.point_b = s.orientation[h.b].conjugate() * (o.centroid - s.position[h.b]);
 }
 
 // One live candidate k: its exact overlap, its provisional force
@@ -261,10 +275,16 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
     h = ContactPair{};
     h.a = a, h.b = b;
   }
+  const bool refresh = m.contact.overlap_refresh_steps > 1;
+  ContactReference& reference = slot.reference;
+  if (refresh) {
+    const bool kept = cw.history_of[k] >= 0 && s.contact_references.size() == s.contacts.size();
+    reference = kept ? s.contact_references[cw.history_of[k]] : ContactReference{};
+  }
   // The elastic overlap: with the crushed body's cut applied, if any.
   Overlap o;
   bool only_crushed = false;  // the bodies overlap, but not beyond the cut
-  const bool predicted = predicted_overlap(m, s, c, h, o);
+  const bool predicted = refresh && predicted_overlap(m, s, c, h, reference, o);
   if (predicted) {
     ++count.predicted;
   } else if (h.cut_body >= 0) {
@@ -326,8 +346,8 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
   ContactPair provisional = h;
   slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
   if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
-  if (predicted) ++h.steps_since_exact;
-  else if (m.contact.overlap_refresh_steps > 1) keep_reference(s, o, slot.result.yielded, h);
+  if (predicted) ++reference.steps_since_exact;
+  else if (refresh) keep_reference(s, o, slot.result.yielded, h, reference);
   slot.overlap = o;
   slot.active = 1;
   cw.slot_active[k] = 1;
@@ -408,6 +428,7 @@ void contact_forces(const Model& m, State& s, Workspace& w) {
     s.structure_force.assign(m.structures.size(), Vec3::Zero());
     s.structure_moment.assign(m.structures.size(), Vec3::Zero());
     s.contacts.clear();
+    s.contact_references.clear();
     s.energy.contact_elastic = 0.0;
     return;
   }

@@ -1,7 +1,6 @@
 // Checkpoint file: every State field at full precision.
 #include "ice/checkpoint.hpp"
 
-#include <algorithm>
 
 #include "ice/run_file.hpp"
 #include "ice/util/atomic_file.hpp"
@@ -85,23 +84,21 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
     f.write("/state/contact_cut", cut, {nc, 4});
     // The pairs' last exact overlaps, written only when a run keeps them
     // (contact.overlap_refresh_steps > 1).
-    const bool references = std::any_of(s.contacts.begin(), s.contacts.end(),
-                                        [](const ContactPair& c) { return c.steps_since_exact >= 0; });
-    if (references) {
+    if (!s.contact_references.empty()) {
       std::vector<std::int32_t> steps;
       std::vector<double> ref;
-      for (const auto& c : s.contacts) {
-        steps.push_back(c.steps_since_exact);
-        ref.insert(ref.end(), {c.reference_volume, c.reference_area});
-        for (const Vec3* v : {&c.reference_area_vector, &c.reference_area_moment, &c.reference_point_a, &c.reference_point_b})
+      for (const ContactReference& r : s.contact_references) {
+        steps.push_back(r.steps_since_exact);
+        ref.insert(ref.end(), {r.volume, r.area});
+        for (const Vec3* v : {&r.area_vector, &r.area_moment, &r.point_a, &r.point_b})
           ref.insert(ref.end(), {v->x(), v->y(), v->z()});
-        for (const Quat* q : {&c.reference_orientation_a, &c.reference_orientation_b})
-          ref.insert(ref.end(), {q->w(), q->x(), q->y(), q->z()});
+        for (const Quat* q : {&r.orientation_a, &r.orientation_b}) ref.insert(ref.end(), {q->w(), q->x(), q->y(), q->z()});
       }
-      f.write("/state/contact_reference_steps", steps, {nc});
+      const hsize_t nr = rows(s.contact_references.size());
+      f.write("/state/contact_reference_steps", steps, {nr});
       // volume, area, area vector, area moment, centroid in a and in b (x, y, z each),
       // orientation of a and of b (w, x, y, z each)
-      f.write("/state/contact_reference", ref, {nc, reference_columns});
+      f.write("/state/contact_reference", ref, {nr, reference_columns});
     }
     f.write("/state/external_force", flat(s.external_force), {rows(s.external_force.size()), 3});
     f.write("/state/external_torque", flat(s.external_torque), {rows(s.external_torque.size()), 3});
@@ -178,17 +175,18 @@ State read_checkpoint(const std::string& path, const Model& m) {
       throw Error("checkpoint '" + path + "': the contact references do not match its " +
                   std::to_string(s.contacts.size()) + " contact pairs");
     for (size_t k = 0; k < steps.size(); ++k) {
-      ContactPair& c = s.contacts[k];
-      const double* r = &ref[k * reference_columns];
-      c.steps_since_exact = steps[k];
-      c.reference_volume = r[0];
-      c.reference_area = r[1];
-      c.reference_area_vector = Vec3(r[2], r[3], r[4]);
-      c.reference_area_moment = Vec3(r[5], r[6], r[7]);
-      c.reference_point_a = Vec3(r[8], r[9], r[10]);
-      c.reference_point_b = Vec3(r[11], r[12], r[13]);
-      c.reference_orientation_a = Quat(r[14], r[15], r[16], r[17]);
-      c.reference_orientation_b = Quat(r[18], r[19], r[20], r[21]);
+      const double* v = &ref[k * reference_columns];
+      ContactReference r;
+      r.steps_since_exact = steps[k];
+      r.volume = v[0];
+      r.area = v[1];
+      r.area_vector = Vec3(v[2], v[3], v[4]);
+      r.area_moment = Vec3(v[5], v[6], v[7]);
+      r.point_a = Vec3(v[8], v[9], v[10]);
+      r.point_b = Vec3(v[11], v[12], v[13]);
+      r.orientation_a = Quat(v[14], v[15], v[16], v[17]);
+      r.orientation_b = Quat(v[18], v[19], v[20], v[21]);
+      s.contact_references.push_back(r);
     }
   }
   s.structure_force = vec3s(f.read<double>("/state/structure_force"));

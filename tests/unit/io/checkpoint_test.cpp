@@ -23,8 +23,9 @@ bool same_vec(const Vec3& a, const Vec3& b) { return same_bits(a.x(), b.x()) && 
 TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][checkpoint]") {
   // A field added to these structs must be added to checkpoint.cpp (and here).
   CHECK(sizeof(EnergyLedger) == 15 * sizeof(double));
-  CHECK(sizeof(ContactPair) == 288);
-  CHECK(sizeof(State) == 8 + 8 + 12 * sizeof(std::vector<int>) + 8 + 8 + sizeof(EnergyLedger));
+  CHECK(sizeof(ContactPair) == 112);
+  CHECK(sizeof(ContactReference) == 192);
+  CHECK(sizeof(State) == 8 + 8 + 13 * sizeof(std::vector<int>) + 8 + 8 + sizeof(EnergyLedger));
 
   const Model m = test::tiny_model();
   State s = test::tiny_state(m, 3);
@@ -33,16 +34,16 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   s.contacts[0].cut_offset = -1.0 / 3.0;
   s.contacts[0].previous_area = 1.0 / 7.0;
   s.contacts[0].elastic_energy = 1e-7 / 3.0;
-  ContactPair with_reference = s.contacts[0];  // (a second checkpoint below)
-  with_reference.steps_since_exact = 2;
-  with_reference.reference_volume = 1e-6 / 3.0;
-  with_reference.reference_area = 1e-3 / 7.0;
-  with_reference.reference_area_vector = Vec3(1.0 / 3, -2.0 / 7, 1e-3 / 9);
-  with_reference.reference_area_moment = Vec3(-1e-4 / 3, 1e-5 / 7, 1e-6 / 11);
-  with_reference.reference_point_a = Vec3(0.1 / 3, 0.2 / 3, -0.1 / 7);
-  with_reference.reference_point_b = Vec3(-0.3 / 7, 0.1 / 9, 0.05 / 3);
-  with_reference.reference_orientation_a = Quat(Eigen::AngleAxisd(0.1, Vec3(1, 2, 3).normalized()));
-  with_reference.reference_orientation_b = Quat(Eigen::AngleAxisd(-0.3, Vec3(-1, 0, 3).normalized()));
+  ContactReference reference;  // (a second checkpoint below)
+  reference.steps_since_exact = 2;
+  reference.volume = 1e-6 / 3.0;
+  reference.area = 1e-3 / 7.0;
+  reference.area_vector = Vec3(1.0 / 3, -2.0 / 7, 1e-3 / 9);
+  reference.area_moment = Vec3(-1e-4 / 3, 1e-5 / 7, 1e-6 / 11);
+  reference.point_a = Vec3(0.1 / 3, 0.2 / 3, -0.1 / 7);
+  reference.point_b = Vec3(-0.3 / 7, 0.1 / 9, 0.05 / 3);
+  reference.orientation_a = Quat(Eigen::AngleAxisd(0.1, Vec3(1, 2, 3).normalized()));
+  reference.orientation_b = Quat(Eigen::AngleAxisd(-0.3, Vec3(-1, 0, 3).normalized()));
   s.external_force = {Vec3(1.0 / 3, 0, 0), Vec3::Zero(), Vec3(0, 0, -1.0 / 9)};
   s.external_torque = {Vec3(0, 1.0 / 13, 0), Vec3::Zero(), Vec3::Zero()};
   s.energy.external_work = 1.0 / 11.0;
@@ -91,7 +92,7 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   CHECK((same_bits(a.plastic_volume, b.plastic_volume) && same_bits(a.previous_volume, b.previous_volume) &&
          same_bits(a.previous_area, b.previous_area) && same_bits(a.elastic_energy, b.elastic_energy) &&
          same_bits(a.cut_offset, b.cut_offset)));
-  CHECK(a.steps_since_exact == -1);  // no references kept: none written
+  CHECK(r.contact_references.empty());  // none kept: none written
   CHECK(same_vec(r.structure_force[0], s.structure_force[0]));
   CHECK(same_vec(r.structure_moment[0], s.structure_moment[0]));
   CHECK(same_bits(r.pushed_length, s.pushed_length));
@@ -100,17 +101,23 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   // A pair's last exact overlap (contact.overlap_refresh_steps > 1).
   {
     State kept = s;
-    kept.contacts[0] = with_reference;
+    kept.contact_references = {reference};
     write_checkpoint(path + ".ref", kept, info);
-    const ContactPair x = read_checkpoint(path + ".ref", m).contacts.at(0), &y = with_reference;
+    const State read = read_checkpoint(path + ".ref", m);
+    REQUIRE(read.contact_references.size() == 1);
+    const ContactReference &x = read.contact_references[0], &y = reference;
     CHECK(x.steps_since_exact == 2);
-    CHECK((same_bits(x.reference_volume, y.reference_volume) && same_bits(x.reference_area, y.reference_area)));
-    CHECK(same_vec(x.reference_area_vector, y.reference_area_vector));
-    CHECK(same_vec(x.reference_area_moment, y.reference_area_moment));
-    CHECK(same_vec(x.reference_point_a, y.reference_point_a));
-    CHECK(same_vec(x.reference_point_b, y.reference_point_b));
-    CHECK(same_bits(x.reference_orientation_a.coeffs(), y.reference_orientation_a.coeffs()));
-    CHECK(same_bits(x.reference_orientation_b.coeffs(), y.reference_orientation_b.coeffs()));
+    CHECK((same_bits(x.volume, y.volume) && same_bits(x.area, y.area)));
+    CHECK(same_vec(x.area_vector, y.area_vector));
+    CHECK(same_vec(x.area_moment, y.area_moment));
+    CHECK(same_vec(x.point_a, y.point_a));
+    CHECK(same_vec(x.point_b, y.point_b));
+    CHECK(same_bits(x.orientation_a.coeffs(), y.orientation_a.coeffs()));
+    CHECK(same_bits(x.orientation_b.coeffs(), y.orientation_b.coeffs()));
+    // References that are not one per pair are refused.
+    kept.contact_references.push_back(reference);
+    write_checkpoint(path + ".ref", kept, info);
+    CHECK_THROWS_WITH(read_checkpoint(path + ".ref", m), Catch::Contains("contact references"));
     std::filesystem::remove(path + ".ref");
   }
 
