@@ -180,17 +180,24 @@ struct NarrowCounts {
   std::int64_t plane_rejects = 0, clipped = 0, touching = 0, witnessed = 0, predicted = 0;
 };
 
+// The largest change of volume from the reference, relative to it, that
+// the update may give; beyond it the overlap is exact (docs/theory.md,
+// "Overlaps between exact steps": a thin layer's shape, and so the update's
+// error, changes fast with the approach).
+constexpr double overlap_update_tolerance = 0.01;
+
 // The overlap of a crushed pair from its last exact one, to first order in
 // the bodies' motion since (docs/theory.md, "Overlaps between exact
 // steps"): dV = -S_A . (d_b - d_a) - M_A . (theta_b - theta_a), with d the
 // displacements of the reference centroid carried by each body and theta
-// their turns; the centroid moves with the bodies, the area vector turns
-// with the crushed body and the area is kept. False when the overlap must
-// be exact: an uncut pair (its overlap, an edge or a corner, grows faster
-// than linearly with the approach: the update would lag it, one way),
-// no reference, a reference refresh - 1 steps old, or an update that would
-// separate the pair or crush it (either changes the overlap's shape, which
-// the update does not follow).
+// their turns; the centroid moves with the bodies, the area vector and
+// moment turn with a (they are sums over a's faces) and the area is kept.
+// False when the overlap must be exact: an uncut pair (its overlap, an edge
+// or a corner, grows faster than linearly with the approach: the update
+// would lag it, one way), no reference, a reference refresh - 1 steps old,
+// an update that would separate the pair or crush it (either changes the
+// overlap's shape, which the update does not follow) or change its volume
+// by more than overlap_update_tolerance.
 bool predicted_overlap(const Model& m, const State& s, const ContactCoefficients& c, const ContactPair& h,
                        const ContactReference& r, Overlap& o) {
   if (h.cut_body < 0 || r.steps_since_exact < 0 || r.steps_since_exact + 1 >= m.contact.overlap_refresh_steps)
@@ -206,11 +213,11 @@ bool predicted_overlap(const Model& m, const State& s, const ContactCoefficients
   const Vec3 theta = (relative.w() < 0.0 ? -2.0 : 2.0) * relative.vec();
   const double volume = r.volume - r.area_vector.dot(cb - ca) - r.area_moment.dot(theta);
   if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * r.area) return false;
-  const Quat& turn = h.cut_body == 0 ? turn_a : turn_b;
+  if (std::abs(volume - r.volume) > overlap_update_tolerance * r.volume) return false;
   o.volume = volume;
   o.centroid = 0.5 * (ca + cb);
-  o.area_vector_a = turn * r.area_vector;
-  o.area_moment_a = turn * r.area_moment;
+  o.area_vector_a = turn_a * r.area_vector;
+  o.area_moment_a = turn_a * r.area_moment;
   o.area = r.area;
   return true;
 }

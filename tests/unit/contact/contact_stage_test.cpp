@@ -419,7 +419,9 @@ int crushed_block_on_floor(Model& m, State& s, const Quat& tilt, const Vec3& flo
 // in between. The update's error is second order: a small part of the
 // volume's change since the exact step. The turn is about the block's
 // centroid, or (about_overlap) about the first exact overlap's centroid.
-void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool about_overlap, const Vec3& shift) {
+// The updated normal is within max_angle [rad] of the exact one.
+void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool about_overlap, const Vec3& shift,
+                           double max_angle) {
   m.contact.overlap_refresh_steps = 4;
   Workspace w;
   size_workspace(m, w);
@@ -455,7 +457,8 @@ void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool
       CHECK(std::abs(change) > 0.002 * (k % 4) * reference);  // the motion matters ...
       CHECK(std::abs(slot.overlap.volume - o.volume) < 0.02 * std::abs(change));  // ... and is followed
       CHECK(slot.overlap.area == Approx(o.area).epsilon(0.05));
-      CHECK((slot.overlap.area_vector_a / slot.overlap.area).dot(o.area_vector_a / o.area) > 1.0 - 1e-6);
+      const Vec3 n = slot.overlap.area_vector_a.normalized(), exact_n = o.area_vector_a.normalized();
+      CHECK(std::atan2(n.cross(exact_n).norm(), n.dot(exact_n)) < max_angle);
     }
     const Vec3 p = s.position[block] + s.orientation[block] * pivot;
     s.position[block] = p + turn * (s.position[block] - p) + shift;
@@ -466,16 +469,16 @@ void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool
 }  // namespace
 
 TEST_CASE("between exact overlaps a crushed pair's overlap follows the bodies' motion to first order") {
-  // (docs/theory.md, "Overlaps between exact steps"; per step about 1 % of
-  // the overlap, as in a rubble pile's tail)
+  // (docs/theory.md, "Overlaps between exact steps"; per step about 0.3 %
+  // of the overlap, so that three steps stay within the update's 1 %)
   Model m;
   State s;
   SECTION("a cut corner next to the floor's edge, turned about the block's centroid and shifted: the area vector") {
     // (the floor's side face at x = 0 is part of the overlap's surface)
     const Quat tilt(Eigen::AngleAxisd(0.06, Vec3(1.0, 0.7, 0.2).normalized()));
     const int block = crushed_block_on_floor(m, s, tilt, Vec3(0, 1, 0), Vec2(-3e-4, 0.0), 4.0, 0.8, 0.0);
-    check_overlap_updates(m, s, block, Quat(Eigen::AngleAxisd(4e-6, Vec3(0.3, -1.0, 0.5).normalized())), false,
-                          Vec3(4e-7, -3e-7, -1e-7));
+    check_overlap_updates(m, s, block, Quat(Eigen::AngleAxisd(1.3e-6, Vec3(0.3, -1.0, 0.5).normalized())), false,
+                          Vec3(1.3e-7, -1e-7, -3e-8), 1e-4);
   }
   SECTION("a wedge-shaped layer under a flat cut face, turned about the overlap's centroid: the area moment") {
     // The block's bottom face 2 yield depths into the floor, its cut 0.8
@@ -484,7 +487,31 @@ TEST_CASE("between exact overlaps a crushed pair's overlap follows the bodies' m
     // changes the volume, by M . theta, while the centroid stays.
     const int block = crushed_block_on_floor(m, s, Quat::Identity(), Vec3(1, 1, 0), Vec2(-0.1, -0.1), 2.0, 0.8, 5e-5);
     REQUIRE(s.position[block].head<2>().norm() < 1e-12);  // (the block centred on the floor)
+    // (S_A is the floor's face: it stays vertical while the block turns,
+    // 1.2e-5 rad in three steps)
     check_overlap_updates(m, s, block, Quat(Eigen::AngleAxisd(4e-6, Vec3(1.0, 0.2, 0.0).normalized())), true,
-                          Vec3::Zero());
+                          Vec3::Zero(), 1e-9);
   }
+}
+
+TEST_CASE("a crushed pair's overlap is exact again once its volume would change by over 1 %") {
+  // The wedge-shaped layer of the test above pressed 0.4 um deeper at
+  // every step, about 3 % of its volume: no step is updated.
+  Model m;
+  State s;
+  const int block = crushed_block_on_floor(m, s, Quat::Identity(), Vec3(1, 1, 0), Vec2(-0.1, -0.1), 2.0, 0.8, 5e-5);
+  m.contact.overlap_refresh_steps = 4;
+  Workspace w;
+  size_workspace(m, w);
+  double last = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    broad_phase(m, s, w);
+    contact_pipeline(m, s, w);
+    REQUIRE(w.contact.active_pairs.size() == 1);
+    const double volume = w.contact.slot[w.contact.active_pairs[0]].overlap.volume;
+    if (k > 0) CHECK(std::abs(volume - last) > 0.01 * last);
+    last = volume;
+    s.position[block].z() -= 4e-7;
+  }
+  CHECK(w.contact.predicted == 0);
 }
