@@ -10,7 +10,8 @@
 // that are certainly apart (by a margin), so the forces depend on the State
 // alone, never on the cache. With ContactParams::overlap_refresh_steps > 1,
 // a crushed pair's overlap between exact ones is updated from the last
-// exact one (kept in its history, so also a function of the State).
+// exact one (kept in State::contact_references, so also a function of the
+// State).
 #include <algorithm>
 #include <atomic>
 #include <cmath>
