@@ -47,9 +47,10 @@ struct ContactParams {
   double friction_ice_ice = 0.34;     // mu [-]
   double friction_ice_structure = 0.07;
   double skin = 0.0;                  // Verlet skin [m]; 0: derived from element size
-  // A touching pair's exact overlap is computed at least every this many
+  // A crushed pair's exact overlap is computed at least every this many
   // steps; in between it is updated to first order in the bodies' motion
-  // (docs/theory.md, "Overlaps between exact steps"). 1: exact every step.
+  // (docs/theory.md, "Overlaps between exact steps"). 1: exact every step;
+  // above 1 experimental (stacks do not settle yet).
   int overlap_refresh_steps = 1;
 };
 

@@ -1,7 +1,6 @@
 // Checkpoint file: every State field at full precision.
 #include "ice/checkpoint.hpp"
 
-
 #include "ice/run_file.hpp"
 #include "ice/util/atomic_file.hpp"
 #include "ice/util/h5.hpp"
