@@ -86,19 +86,10 @@ void match_histories(State& s, ContactWorkspace& cw) {
   // History of each candidate (both lists sorted by (a, b)).
   auto less = [](const auto& p, const auto& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
   if (!std::is_sorted(s.contacts.begin(), s.contacts.end(), less)) {
-    // (histories set by hand; their references, if any, follow them)
-    std::vector<std::size_t> order(s.contacts.size());
-    for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t i, std::size_t j) { return less(s.contacts[i], s.contacts[j]); });
-    std::vector<ContactPair> sorted;
-    for (std::size_t j : order) sorted.push_back(s.contacts[j]);
-    if (s.contact_references.size() == s.contacts.size()) {
-      std::vector<ContactReference> references;
-      for (std::size_t j : order) references.push_back(s.contact_references[j]);
-      s.contact_references = std::move(references);
-    }
-    s.contacts = std::move(sorted);
+    // (histories set by hand: the steps store them sorted. Any references
+    // no longer line up with them; the next overlaps are exact.)
+    std::sort(s.contacts.begin(), s.contacts.end(), less);
+    s.contact_references.clear();
   }
   cw.history_of.assign(ncand, -1);
   for (std::size_t i = 0, j = 0; i < cw.candidates.size() && j < s.contacts.size();) {
