@@ -35,7 +35,14 @@
 // moment_V is the same to first order from two vectors a pair could keep:
 // with S_b = -S and M_b the moment about c of the area vectors of the
 // faces on b's surface, V + S_b . d + M_b . theta, theta the rotation of b
-// relative to a since step n (axis x angle).
+// relative to a since step n (axis x angle). centroid_mid and
+// centroid_first are the errors of the updated centroid [m] relative to
+// the exact centroid's move from x_0 carried by a: the midpoint of x_0
+// carried by each body, and the first-order update with the
+// OverlapMoments G_A and H_A (x_0 carried by a + R_a [(V I - G_A) d_0 -
+// H_A theta_0] / V, d_0 and theta_0 the relative motion in a's frame at
+// step n), where the update would be used (its volume within 1 % of the
+// reference's, as the narrow phase asks).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -89,7 +96,7 @@ constexpr int nh = static_cast<int>(sizeof(horizons) / sizeof(horizons[0]));
 struct KindErrors {
   Errors change_v, change_a;
   Errors hold_v[nh], hold_a[nh], linear_v[nh], linear_a[nh];
-  Errors motion_v[nh], motion_n[nh], face_v[nh], moment_v[nh];
+  Errors motion_v[nh], motion_n[nh], face_v[nh], moment_v[nh], centroid_mid[nh], centroid_first[nh];
   long steps = 0, cut_moved = 0;
 };
 
@@ -152,9 +159,10 @@ struct Exact {
   long step;
   int a, b, cut_body;
   double volume;
-  Vec3 centroid, area_vector;
+  Vec3 centroid, area_vector, area_moment;
   bool yielded;
   std::vector<OverlapFace> faces;
+  OverlapMoments moments;
 };
 
 }  // namespace
@@ -189,11 +197,20 @@ int main(int argc, char** argv) {
           cut.normal = poses.back().orientation[cb] * h.cut_normal;
           cut.offset = h.cut_offset + cut.normal.dot(poses.back().position[cb]);
         }
+        const ConvexPolyhedron &wa = w.contact.world[cd.a], &wb = w.contact.world[cd.b];
+        OverlapMoments moments;
+        if (!slot.result.yielded) {
+          UncutOverlap uncut;
+          if (h.cut_body >= 0)
+            intersect_cut(wa, wb, cut, h.cut_body == 0, bounding_sphere(wa), bounding_sphere(wb), uncut, &moments);
+          else
+            intersect(wa, wb, moments);
+        }
         exact[key].push_back({n, cd.a, cd.b, h.cut_body, slot.overlap.volume, slot.overlap.centroid,
-                              slot.overlap.area_vector_a, slot.result.yielded,
+                              slot.overlap.area_vector_a, slot.overlap.area_moment_a, slot.result.yielded,
                               slot.result.yielded ? std::vector<OverlapFace>{}
-                                                  : overlap_faces(w.contact.world[cd.a], w.contact.world[cd.b], cd.a,
-                                                                  cd.b, h.cut_body, cut)});
+                                                  : overlap_faces(wa, wb, cd.a, cd.b, h.cut_body, cut),
+                              moments});
       }
       for (const ContactPair& h : s.contacts) {
         if (!h.touching || !(h.previous_volume > 0.0) || !(h.previous_area > 0.0)) continue;
@@ -261,6 +278,18 @@ int main(int argc, char** argv) {
                                        (p1.orientation[x0.a] * p0.orientation[x0.a].conjugate()).conjugate());
           e.moment_v[h].add(x0.volume - x0.area_vector.dot(d) + moment_b.dot(turn.angle() * turn.axis()) - later.volume,
                             later.volume);
+          const Vec3 ca = carried(p0, p1, x0.a, x0.centroid), cb = carried(p0, p1, x0.b, x0.centroid);
+          const Quat back = p0.orientation[x0.a] * p1.orientation[x0.a].conjugate();  // a's turn undone
+          const Vec3 d0 = back * (cb - ca), theta0 = back * (turn.angle() * turn.axis());
+          const double v1 = x0.volume - x0.area_vector.dot(d0) - x0.area_moment.dot(theta0);
+          const Vec3 first =
+              ca + back.conjugate() *
+                       (x0.volume * d0 - x0.moments.translation * d0 - x0.moments.rotation * theta0) / v1;
+          const double moved = (later.centroid - ca).norm();
+          if (moved > 0.0 && std::abs(v1 - x0.volume) <= 0.01 * x0.volume) {
+            e.centroid_mid[h].add((0.5 * (ca + cb) - later.centroid).norm(), moved);
+            e.centroid_first[h].add((first - later.centroid).norm(), moved);
+          }
           const double cosine = std::clamp(n.dot(later.area_vector.normalized()), -1.0, 1.0);
           e.motion_n[h].add(std::acos(cosine), 1.0);  // (total: the mean angle)
         }
@@ -275,10 +304,12 @@ int main(int argc, char** argv) {
                   names[kind], e.steps, e.cut_moved, e.change_v.json().c_str(), e.change_a.json().c_str());
       for (int h = 0; h < nh; ++h)
         std::printf(",\n  \"ahead_%d\": {\"hold_V\": %s, \"hold_A\": %s,\n             \"linear_V\": %s, \"linear_A\": %s,"
-                    "\n             \"motion_V\": %s, \"motion_n\": %s, \"face_V\": %s, \"moment_V\": %s}",
+                    "\n             \"motion_V\": %s, \"motion_n\": %s, \"face_V\": %s, \"moment_V\": %s,"
+                    "\n             \"centroid_mid\": %s, \"centroid_first\": %s}",
                     horizons[h], e.hold_v[h].json().c_str(), e.hold_a[h].json().c_str(), e.linear_v[h].json().c_str(),
                     e.linear_a[h].json().c_str(), e.motion_v[h].json().c_str(), e.motion_n[h].json().c_str(),
-                    e.face_v[h].json().c_str(), e.moment_v[h].json().c_str());
+                    e.face_v[h].json().c_str(), e.moment_v[h].json().c_str(), e.centroid_mid[h].json().c_str(),
+                    e.centroid_first[h].json().c_str());
       std::printf("}");
     }
     std::printf("}\n");

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -190,4 +191,39 @@ TEST_CASE("contact: with overlaps updated between exact ones, a restart continue
   Workspace w_resumed;
   for (; k < 4000; ++k) step(m, resumed, w_resumed);
   check_same_bits(m, straight, resumed);
+}
+
+TEST_CASE("contact: with overlaps updated between exact ones, a dropped stack comes to rest",
+          "[verification][contact]") {
+  // Six blocks dropped into a stack with contact.overlap_refresh_steps = 4
+  // rest on the floor as with every overlap exact: from 0.94 s to 1.13 s
+  // the floor carries their weight, and its force changes from step to step
+  // by under 1 % of it (RMS). Exact, that change is 0.01 N on 64 N; with the
+  // centroid only carried by the bodies between exact steps (no centre of
+  // pressure shift, no rocking stiffness on 3 steps of 4) it was 9.4 N.
+  Model m = drop_model(6, 0.3);
+  m.contact.overlap_refresh_steps = 4;
+  double weight = 0.0;
+  for (int i = 1; i < m.body_count(); ++i) weight += m.mass[i] * m.gravity;
+  State s = initial_state(m);
+  Workspace w;
+  for (int k = 0; k < 10000; ++k) step(m, s, w);
+  const std::int64_t predicted_before = w.contact.predicted, clipped_before = w.contact.clipped;
+  double last = s.structure_force[0].z(), sum = 0.0, sum_squared_change = 0.0;
+  const int steps = 2000;
+  for (int k = 0; k < steps; ++k) {
+    step(m, s, w);
+    const double force = s.structure_force[0].z();
+    sum += force;
+    sum_squared_change += (force - last) * (force - last);
+    last = force;
+  }
+  const double mean = sum / steps, rms_change = std::sqrt(sum_squared_change / steps);
+  INFO("weight " << weight << " N, mean floor force " << mean << " N, RMS step change " << rms_change
+                 << " N; pair-steps updated " << w.contact.predicted - predicted_before << " of "
+                 << w.contact.clipped - clipped_before);
+  CHECK(w.contact.predicted - predicted_before > (w.contact.clipped - clipped_before) / 4);  // updates are made
+  CHECK(-mean == Approx(weight).epsilon(0.01));  // (the force on the floor: down)
+  CHECK(rms_change < 0.01 * weight);
+  check_stacked(m, s);
 }

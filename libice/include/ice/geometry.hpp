@@ -120,6 +120,22 @@ struct Overlap {
   bool empty() const { return volume <= 0.0; }
 };
 Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
+
+// Two more sums over the overlap's faces on A's surface (y = x - centroid,
+// n_A A's outward normal), for moving the centroid to first order when the
+// bodies move rigidly (docs/theory.md, "Overlaps between exact steps"):
+//  translation G_A = integral of y n_A^T dA,
+//  rotation    H_A = integral of y (y x n_A)^T dA.
+// B moved by d and turned by theta about the centroid (relative to A)
+// moves the centroid by [(V I - G_A) d - H_A theta] / V to first order
+// (the face-of-B sums are V I - G_A and -H_A: the overlap's surface is
+// closed). They need the faces' second moments of area, so the kernel sums
+// them only when asked.
+struct OverlapMoments {
+  Mat3 translation = Mat3::Zero();  // [m^3]
+  Mat3 rotation = Mat3::Zero();     // [m^4]
+};
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapMoments& moments);
 // The same with the bodies' bounding spheres given (bounding_sphere(a),
 // bounding_sphere(b)), for callers that have them and have rejected near
 // misses already (contact): the early face-plane exit is skipped, which
@@ -149,8 +165,10 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 // that overlaps only in crushed volume then needs no second pass to know
 // it still overlaps.
 enum class UncutOverlap : std::int8_t { unknown, overlapping, apart };
+// moments: also OverlapMoments, when not null.
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
-                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut);
+                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut,
+                      OverlapMoments* moments = nullptr);
 
 // A witness that a crushed pair overlaps only in crushed volume: P (the
 // crushed body) cut by `cut` does not meet Q, while P and Q overlap. Found

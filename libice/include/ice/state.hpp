@@ -36,18 +36,21 @@ struct ContactPair {
 // A crushed pair's last exact overlap, for the steps that update it from
 // the bodies' motion (ContactParams::overlap_refresh_steps > 1;
 // docs/theory.md, "Overlaps between exact steps"): steps since it (-1:
-// none, the next overlap is exact), its volume, area, area vector S_A and
-// area moment M_A (world frame), its centroid in a's and b's body frames
-// and the bodies' orientations then. Apart from ContactPair so that runs
+// none, the next overlap is exact), its volume, area vector S_A (its
+// length is the area), area moment M_A and the OverlapMoments G_A and H_A
+// (world frame), its centroid in a's and b's body frames and the bodies'
+// orientations then. Apart from ContactPair so that runs
 // with every overlap exact do not carry it.
 struct ContactReference {
-  std::int32_t steps_since_exact = -1;
-  double volume = 0.0;                    // [m^3]
-  double area = 0.0;                      // [m^2]
-  Vec3 area_vector = Vec3::Zero();        // [m^2]
-  Vec3 area_moment = Vec3::Zero();        // [m^3]
-  Vec3 point_a = Vec3::Zero(), point_b = Vec3::Zero();  // [m]
+  // (ordered so that the quaternions' alignment costs no padding)
   Quat orientation_a = Quat::Identity(), orientation_b = Quat::Identity();
+  Mat3 translation_moment = Mat3::Zero();  // G_A [m^3]
+  Mat3 rotation_moment = Mat3::Zero();     // H_A [m^4]
+  Vec3 area_vector = Vec3::Zero();         // [m^2]
+  Vec3 area_moment = Vec3::Zero();         // [m^3]
+  Vec3 point_a = Vec3::Zero(), point_b = Vec3::Zero();  // [m]
+  double volume = 0.0;                     // [m^3]
+  std::int32_t steps_since_exact = -1;
 };
 
 // Energy ledger [J]: stored terms are current values, dissipated and work

@@ -180,10 +180,14 @@ constexpr double overlap_update_tolerance = 0.01;
 
 // The overlap of a crushed pair from its last exact one, to first order in
 // the bodies' motion since (docs/theory.md, "Overlaps between exact
-// steps"): dV = -S_A . (d_b - d_a) - M_A . (theta_b - theta_a), with d the
-// displacements of the reference centroid carried by each body and theta
-// their turns; the centroid moves with the bodies, the area vector and
-// moment turn with a (they are sums over a's faces) and the area is kept.
+// steps"): with d = d_b - d_a the relative displacement of the reference
+// centroid x_0 carried by each body and theta = theta_b - theta_a the
+// relative turn, both taken in a's frame of the reference (S_A, M_A, G_A
+// and H_A are sums over a's faces, so they move with a), dV = -S_A . d -
+// M_A . theta and the centroid is x_0 carried by a plus
+// [(V_0 I - G_A) d - H_A theta] / V (that shift carries a thin layer's
+// rocking stiffness); the area vector and moment turn with a, the area is
+// kept.
 // False when the overlap must be exact: an uncut pair (its overlap, an edge
 // or a corner, grows faster than linearly with the approach: the update
 // would lag it, one way), no reference, a reference refresh - 1 steps old,
@@ -203,29 +207,35 @@ bool predicted_overlap(const Model& m, const State& s, const ContactCoefficients
   // quaternion's vector part, of either sign of the quaternion)
   const Quat relative = turn_b * turn_a.conjugate();
   const Vec3 theta = (relative.w() < 0.0 ? -2.0 : 2.0) * relative.vec();
-  const double volume = r.volume - r.area_vector.dot(cb - ca) - r.area_moment.dot(theta);
-  if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * r.area) return false;
+  const Quat back = turn_a.conjugate();
+  const Vec3 d0 = back * (cb - ca), theta0 = back * theta;
+  const double volume = r.volume - r.area_vector.dot(d0) - r.area_moment.dot(theta0);
+  const double area = r.area_vector.norm();
+  if (!(volume > 0.0) || c.normal_stiffness * volume > c.plastic_limit * area) return false;
   if (std::abs(volume - r.volume) > overlap_update_tolerance * r.volume) return false;
+  const Vec3 shift0 = r.volume * d0 - r.translation_moment * d0 - r.rotation_moment * theta0;
   o.volume = volume;
-  o.centroid = 0.5 * (ca + cb);
+  o.centroid = ca + turn_a * shift0 / volume;
   o.area_vector_a = turn_a * r.area_vector;
   o.area_moment_a = turn_a * r.area_moment;
-  o.area = r.area;
+  o.area = area;
   return true;
 }
 
 // Keeps overlap o, exact at this step, as a crushed pair's reference (or
 // none: for an uncut pair, and when the pair crushes, as its cut moves).
-void keep_reference(const State& s, const Overlap& o, bool yielded, const ContactPair& h, ContactReference& r) {
+void keep_reference(const State& s, const Overlap& o, const OverlapMoments& moments, bool yielded,
+                    const ContactPair& h, ContactReference& r) {
   if (yielded || o.empty() || h.cut_body < 0) {
     r.steps_since_exact = -1;
     return;
   }
   r.steps_since_exact = 0;
   r.volume = o.volume;
-  r.area = o.area;
   r.area_vector = o.area_vector_a;
   r.area_moment = o.area_moment_a;
+  r.translation_moment = moments.translation;
+  r.rotation_moment = moments.rotation;
   r.orientation_a = s.orientation[h.a];
   r.orientation_b = s.orientation[h.b];
   r.point_a = s.orientation[h.a].conjugate() * (o.centroid - s.position[h.a]);
@@ -282,6 +292,7 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
   }
   // The elastic overlap: with the crushed body's cut applied, if any.
   Overlap o;
+  OverlapMoments moments;  // (summed only for references)
   bool only_crushed = false;  // the bodies overlap, but not beyond the cut
   const bool predicted = refresh && predicted_overlap(m, s, c, h, reference, o);
   if (predicted) {
@@ -303,7 +314,7 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
       ++count.witnessed;
     } else {
       UncutOverlap uncut;
-      o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut);
+      o = intersect_cut(wa, wb, cut, cut_a, sa, sb, uncut, refresh ? &moments : nullptr);
       slot.witness = CrushedOnlyWitness{};
       if (o.empty() || !(o.area > 0.0)) {
         // Nothing beyond the cut: is there anything within it? (The cut
@@ -346,7 +357,7 @@ void narrow_pair(const Model& m, const State& s, ContactWorkspace& cw, double yi
   slot.result = pair_force(c, o, vrel, reduced, mu, dt, provisional);
   if (slot.result.yielded) crush(m, s, wa, wb, sa, sb, o, yield_depth, h);
   if (predicted) ++reference.steps_since_exact;
-  else if (refresh) keep_reference(s, o, slot.result.yielded, h, reference);
+  else if (refresh) keep_reference(s, o, moments, slot.result.yielded, h, reference);
   slot.overlap = o;
   slot.active = 1;
   cw.slot_active[k] = 1;

@@ -77,7 +77,25 @@ struct Accumulator {
   bool sum_b = false;                 // sum the area vector and moment of B's pieces instead
   Vec3 area_vector_b = Vec3::Zero();  // (A cut by a half-space: S_A = -S_B, see intersect_cut)
   Vec3 area_moment_b = Vec3::Zero();
+  // The summed side's (A's, or B's with sum_b) OverlapMoments about o,
+  // only when moments is set.
+  OverlapMoments* moments = nullptr;
+  Mat3 translation = Mat3::Zero();
+  Mat3 rotation = Mat3::Zero();
 };
+
+Mat3 cross_matrix(const Vec3& v) {
+  Mat3 m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+// Adds a summed face's OverlapMoments about o (rotation: its second moment
+// times [n]x, as (y x n)^T = y^T [n]x).
+void add_face_moments(const Vec3* poly, int m, const Vec3& normal, const detail::FaceSums& fs, Accumulator& acc) {
+  acc.translation += fs.moment * normal.transpose();
+  acc.rotation += detail::face_second_moment(poly, m, normal, acc.o) * cross_matrix(normal);
+}
 
 // Clips face f of p by the planes of q that next_cut() yields (ncut of
 // them; index q.planes.size() is the cut plane `cut` of intersect_cut,
@@ -136,10 +154,30 @@ void clip_and_add(const ConvexPolyhedron& p, int f, const ConvexPolyhedron& q, c
     acc.area_vector_b += fs.area * own.normal;
     acc.area_moment_b += fs.moment.cross(own.normal);
   }
+  if (acc.moments && p_is_a != acc.sum_b) add_face_moments(poly, m, own.normal, fs, acc);
+}
+
+// The OverlapMoments about the centroid c = o + e from the summed side's
+// sums about o (its area vector S and area moment M about o): y = z - e
+// with z = x - o gives G = G_o - e S^T and
+// H = H_o + G_o [e]x - e M^T + e e^T [S]x. On B's faces (sum_b) A's follow
+// from the closed surface: V I - G and -H.
+OverlapMoments moments_about_centroid(const Accumulator& acc, const Vec3& e, double volume) {
+  const Vec3& s = acc.sum_b ? acc.area_vector_b : acc.area_vector;
+  const Vec3& m = acc.sum_b ? acc.area_moment_b : acc.area_moment;
+  OverlapMoments r;
+  r.translation = acc.translation - e * s.transpose();
+  r.rotation = acc.rotation + acc.translation * cross_matrix(e) - e * m.transpose() + e * e.transpose() * cross_matrix(s);
+  if (acc.sum_b) {
+    r.translation = volume * Mat3::Identity() - r.translation;
+    r.rotation = -r.rotation;
+  }
+  return r;
 }
 
 Overlap finish(const Accumulator& acc) {
   Overlap r;
+  if (acc.moments) *acc.moments = OverlapMoments{};
   if (!(acc.sums.volume > 0.0) || !std::isfinite(acc.sums.volume)) return r;
   r.volume = acc.sums.volume;
   r.centroid = acc.o + acc.sums.moment / acc.sums.volume;
@@ -149,6 +187,7 @@ Overlap finish(const Accumulator& acc) {
   // about any point cancel, as their area vectors do)
   const Vec3 moment_about_o = acc.sum_b ? Vec3(-acc.area_moment_b) : acc.area_moment;
   r.area_moment_a = moment_about_o - (r.centroid - acc.o).cross(r.area_vector_a);
+  if (acc.moments) *acc.moments = moments_about_centroid(acc, r.centroid - acc.o, r.volume);
   return r;
 }
 
@@ -358,11 +397,13 @@ void add_faces_small(const ConvexPolyhedron& p, const ConvexPolyhedron& q, const
 // so its face adds nothing to the volume sums, and its area follows from the
 // closed surface (finish). o: the reference point without a cut.
 Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o,
-                        const Plane* cut = nullptr, bool cut_a = false, UncutOverlap* uncut = nullptr) {
+                        OverlapMoments* moments, const Plane* cut = nullptr, bool cut_a = false,
+                        UncutOverlap* uncut = nullptr) {
   const int nfa = static_cast<int>(a.faces.size()), nfb = static_cast<int>(b.faces.size());
   SideMasks ma, mb;  // a against b's planes (and the cut), b against a's planes (and the cut)
   Accumulator acc;
   acc.o = o;
+  acc.moments = moments;
   uint64_t skip = 0;
   if (cut) {
     // The cut body p first: the cut's side of each of its vertices.
@@ -375,7 +416,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
     uint64_t out = 0, nonneg = ~uint64_t{0};
     for (size_t v = 0; v < nv; ++v) out |= mp.out[v], nonneg &= mp.nonneg[v];
     if (!(out & bit)) {  // the cut removes nothing
-      const Overlap whole = intersect_small(a, b, eps, o);
+      const Overlap whole = intersect_small(a, b, eps, o, moments);
       if (uncut) *uncut = whole.empty() ? UncutOverlap::apart : UncutOverlap::overlapping;
       return whole;
     }
@@ -424,6 +465,7 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
   auto empty_cut = [&]() {
     if (cut && uncut)
       *uncut = uncut_overlap(ma, a.vertices.size(), nfb, mb, b.vertices.size(), nfa, detail::kInsideFactor * eps);
+    if (moments) *moments = OverlapMoments{};
     return Overlap{};
   };
   if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return empty_cut();
@@ -516,7 +558,8 @@ void add_faces_general(const ConvexPolyhedron& p, const ConvexPolyhedron& q, con
   }
 }
 
-Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o) {
+Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double eps, const Vec3& o,
+                          OverlapMoments* moments) {
   const std::vector<double> d_ab = distance_table(a, b), d_ba = distance_table(b, a);
   const size_t nva = a.vertices.size(), nvb = b.vertices.size();
   if (separated(d_ab, nva, b.planes.size()) || separated(d_ba, nvb, a.planes.size())) return {};
@@ -532,6 +575,7 @@ Overlap intersect_general(const ConvexPolyhedron& a, const ConvexPolyhedron& b, 
     }
   Accumulator acc;
   acc.o = o;
+  acc.moments = moments;
   add_faces_general(a, b, d_ab, [&](int i, int j) { return same[static_cast<size_t>(i) * nfb + j] != 0; }, true, acc);
   add_faces_general(b, a, d_ba, [&](int j, int i) { return same[static_cast<size_t>(i) * nfb + j] != 0; }, false, acc);
   return finish(acc);
@@ -554,12 +598,14 @@ bool prepare(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Boundin
 }
 
 Overlap intersect_dispatch(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const BoundingSphere& sa,
-                           const BoundingSphere& sb, bool plane_test, bool allow_small) {
+                           const BoundingSphere& sb, bool plane_test, bool allow_small,
+                           OverlapMoments* moments = nullptr) {
   double eps;
   Vec3 o;
+  if (moments) *moments = OverlapMoments{};
   if (!prepare(a, b, sa, sb, plane_test, eps, o)) return {};
-  if (allow_small && small_enough(a, b) && small_enough(b, a)) return intersect_small(a, b, eps, o);
-  return intersect_general(a, b, eps, o);
+  if (allow_small && small_enough(a, b) && small_enough(b, a)) return intersect_small(a, b, eps, o, moments);
+  return intersect_general(a, b, eps, o, moments);
 }
 
 }  // namespace
@@ -573,24 +619,32 @@ Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Bo
   return intersect_dispatch(a, b, sa, sb, false, true);
 }
 
+Overlap intersect(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapMoments& moments) {
+  return intersect_dispatch(a, b, bounding_sphere(a), bounding_sphere(b), true, true, &moments);
+}
+
 namespace {
 
 Overlap intersect_cut_with(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
                            const BoundingSphere& sa, const BoundingSphere& sb, bool plane_test,
-                           UncutOverlap* uncut = nullptr) {
+                           UncutOverlap* uncut = nullptr, OverlapMoments* moments = nullptr) {
   const ConvexPolyhedron& p = cut_a ? a : b;
   const ConvexPolyhedron& q = cut_a ? b : a;
   if (uncut) *uncut = UncutOverlap::unknown;
+  if (moments) *moments = OverlapMoments{};
   if (p.vertices.empty()) return {};
-  if (!small_enough(p, q, 1) || !small_enough(q, p, 1))  // large bodies: the general path on the clipped body
-    return cut_a ? intersect(clip(a, cut), b) : intersect(a, clip(b, cut));
+  if (!small_enough(p, q, 1) || !small_enough(q, p, 1)) {  // large bodies: the general path on the clipped body
+    const ConvexPolyhedron clipped = clip(p, cut);
+    const ConvexPolyhedron &ca = cut_a ? clipped : a, &cb = cut_a ? b : clipped;
+    return intersect_dispatch(ca, cb, bounding_sphere(ca), bounding_sphere(cb), true, true, moments);
+  }
   double eps;
   Vec3 o;
   if (!prepare(a, b, sa, sb, plane_test, eps, o)) {  // A n B empty, so is the cut one
     if (uncut) *uncut = UncutOverlap::apart;
     return {};
   }
-  return intersect_small(a, b, eps, o, &cut, cut_a, uncut);
+  return intersect_small(a, b, eps, o, moments, &cut, cut_a, uncut);
 }
 
 }  // namespace
@@ -605,8 +659,9 @@ Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, cons
 }
 
 Overlap intersect_cut(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane& cut, bool cut_a,
-                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut) {
-  return intersect_cut_with(a, b, cut, cut_a, sa, sb, false, &uncut);
+                      const BoundingSphere& sa, const BoundingSphere& sb, UncutOverlap& uncut,
+                      OverlapMoments* moments) {
+  return intersect_cut_with(a, b, cut, cut_a, sa, sb, false, &uncut, moments);
 }
 
 Overlap detail::intersect_general_path(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {

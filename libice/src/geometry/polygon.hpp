@@ -92,6 +92,24 @@ inline FaceSums face_sums(const Vec3* p, int m, const Vec3& n, const Vec3& o) {
   return s;
 }
 
+// The second moment of area of the same polygon about o: the integral of
+// (x - o)(x - o)^T dA, from its fan of triangles (each A/12 (sum of its
+// vertices' outer products + that of their sum)).
+inline Mat3 face_second_moment(const Vec3* p, int m, const Vec3& n, const Vec3& o) {
+  Mat3 j12 = Mat3::Zero();
+  if (m < 3) return j12;
+  const Vec3 p0 = p[0] - o;
+  Vec3 prev = p[1] - o;
+  for (int k = 2; k < m; ++k) {
+    const Vec3 cur = p[k] - o;
+    const double a = 0.5 * n.dot((prev - p0).cross(cur - p0));
+    const Vec3 sum = p0 + prev + cur;
+    j12 += a * (p0 * p0.transpose() + prev * prev.transpose() + cur * cur.transpose() + sum * sum.transpose());
+    prev = cur;
+  }
+  return j12 / 12.0;
+}
+
 // Accumulates one boundary face of a closed body into the volume and the
 // first moment about o (divergence theorem, cone from o over the face).
 // h is the height of the face plane above o along n.

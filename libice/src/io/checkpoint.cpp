@@ -24,7 +24,7 @@ std::vector<Vec3> vec3s(const std::vector<double>& v) {
 hsize_t rows(size_t n) { return static_cast<hsize_t>(n); }
 
 // Values per contact pair in /state/contact_reference (write_checkpoint).
-constexpr size_t reference_columns = 22;
+constexpr size_t reference_columns = 39;
 
 }  // namespace
 
@@ -88,15 +88,17 @@ void write_checkpoint(const std::string& path, const State& s, const CheckpointI
       std::vector<double> ref;
       for (const ContactReference& r : s.contact_references) {
         steps.push_back(r.steps_since_exact);
-        ref.insert(ref.end(), {r.volume, r.area});
+        ref.push_back(r.volume);
         for (const Vec3* v : {&r.area_vector, &r.area_moment, &r.point_a, &r.point_b})
           ref.insert(ref.end(), {v->x(), v->y(), v->z()});
         for (const Quat* q : {&r.orientation_a, &r.orientation_b}) ref.insert(ref.end(), {q->w(), q->x(), q->y(), q->z()});
+        for (const Mat3* g : {&r.translation_moment, &r.rotation_moment})
+          for (int i = 0; i < 3; ++i) ref.insert(ref.end(), {(*g)(i, 0), (*g)(i, 1), (*g)(i, 2)});
       }
       const hsize_t nr = rows(s.contact_references.size());
       f.write("/state/contact_reference_steps", steps, {nr});
-      // volume, area, area vector, area moment, centroid in a and in b (x, y, z each),
-      // orientation of a and of b (w, x, y, z each)
+      // volume, area vector, area moment, centroid in a and in b (x, y, z each),
+      // orientation of a and of b (w, x, y, z each), G_A and H_A (row by row)
       f.write("/state/contact_reference", ref, {nr, reference_columns});
     }
     f.write("/state/external_force", flat(s.external_force), {rows(s.external_force.size()), 3});
@@ -178,13 +180,17 @@ State read_checkpoint(const std::string& path, const Model& m) {
       ContactReference r;
       r.steps_since_exact = steps[k];
       r.volume = v[0];
-      r.area = v[1];
-      r.area_vector = Vec3(v[2], v[3], v[4]);
-      r.area_moment = Vec3(v[5], v[6], v[7]);
-      r.point_a = Vec3(v[8], v[9], v[10]);
-      r.point_b = Vec3(v[11], v[12], v[13]);
-      r.orientation_a = Quat(v[14], v[15], v[16], v[17]);
-      r.orientation_b = Quat(v[18], v[19], v[20], v[21]);
+      r.area_vector = Vec3(v[1], v[2], v[3]);
+      r.area_moment = Vec3(v[4], v[5], v[6]);
+      r.point_a = Vec3(v[7], v[8], v[9]);
+      r.point_b = Vec3(v[10], v[11], v[12]);
+      r.orientation_a = Quat(v[13], v[14], v[15], v[16]);
+      r.orientation_b = Quat(v[17], v[18], v[19], v[20]);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          r.translation_moment(i, j) = v[21 + 3 * i + j];
+          r.rotation_moment(i, j) = v[30 + 3 * i + j];
+        }
       s.contact_references.push_back(r);
     }
   }

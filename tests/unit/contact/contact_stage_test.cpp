@@ -419,7 +419,10 @@ int crushed_block_on_floor(Model& m, State& s, const Quat& tilt, const Vec3& flo
 // in between. The update's error is second order: a small part of the
 // volume's change since the exact step. The turn is about the block's
 // centroid, or (about_overlap) about the first exact overlap's centroid.
-// The updated normal is within max_angle [rad] of the exact one.
+// The updated normal is within max_angle [rad] of the exact one; the
+// updated centroid's error is a small part of the exact centroid's move
+// since the exact step (a thin layer's centre of pressure moves far as it
+// turns: the rocking stiffness).
 void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool about_overlap, const Vec3& shift,
                            double max_angle) {
   m.contact.overlap_refresh_steps = 4;
@@ -435,6 +438,7 @@ void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool
     return intersect_cut(wa, wb, cut, false);
   };
   double reference = 0.0;
+  Vec3 reference_centroid = Vec3::Zero();
   Vec3 pivot = Vec3::Zero();  // in the block's frame
   for (int k = 0; k < 9; ++k) {
     CAPTURE(k);
@@ -449,6 +453,7 @@ void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool
       CHECK(w.contact.predicted == 3 * (k / 4));
       CHECK(slot.overlap.volume == Approx(o.volume).epsilon(1e-12));
       reference = o.volume;
+      reference_centroid = o.centroid;
       if (k == 0 && about_overlap) pivot = s.orientation[block].conjugate() * (o.centroid - s.position[block]);
     } else {
       CHECK(w.contact.predicted == 3 * (k / 4) + k % 4);
@@ -459,6 +464,9 @@ void check_overlap_updates(Model& m, State& s, int block, const Quat& turn, bool
       CHECK(slot.overlap.area == Approx(o.area).epsilon(0.05));
       const Vec3 n = slot.overlap.area_vector_a.normalized(), exact_n = o.area_vector_a.normalized();
       CHECK(std::atan2(n.cross(exact_n).norm(), n.dot(exact_n)) < max_angle);
+      INFO("centroid moved " << (o.centroid - reference_centroid).norm() << " m, updated one off by "
+                             << (slot.overlap.centroid - o.centroid).norm() << " m");
+      CHECK((slot.overlap.centroid - o.centroid).norm() < 0.05 * (o.centroid - reference_centroid).norm());
     }
     const Vec3 p = s.position[block] + s.orientation[block] * pivot;
     s.position[block] = p + turn * (s.position[block] - p) + shift;
@@ -484,7 +492,8 @@ TEST_CASE("between exact overlaps a crushed pair's overlap follows the bodies' m
     // The block's bottom face 2 yield depths into the floor, its cut 0.8
     // yield depths deep at y = -0.1 m and 0.41 at y = 0.1 m: the layer's
     // volume centroid lies off its faces' centres, so a turn about it
-    // changes the volume, by M . theta, while the centroid stays.
+    // changes the volume, by M . theta, and moves the centroid along the
+    // layer, by -H theta / V.
     const int block = crushed_block_on_floor(m, s, Quat::Identity(), Vec3(1, 1, 0), Vec2(-0.1, -0.1), 2.0, 0.8, 5e-5);
     REQUIRE(s.position[block].head<2>().norm() < 1e-12);  // (the block centred on the floor)
     // (S_A is the floor's face: it stays vertical while the block turns,

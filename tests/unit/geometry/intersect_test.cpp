@@ -221,6 +221,109 @@ TEST_CASE("area moment is minus the gradient of the volume in B's turn about the
   CHECK(checked == 60);
 }
 
+TEST_CASE("overlap moments of a flat layer under a box in closed form", "[geometry][intersect]") {
+  // A box B of half-widths a, b pressed t into a floor A (z <= 0): the
+  // overlap is the layer [-a, a] x [-b, b] x [-t, 0], whose only face on A's
+  // surface is the top. G_A = (V / 2) e_z e_z^T: B moved sideways carries
+  // the layer, moved up by d halves it from below (the centroid rises d/2).
+  // H_A: B turned by theta about x moves the centroid by -theta b^2 / (3 t)
+  // along y (the layer's rocking stiffness), about y by +theta a^2 / (3 t)
+  // along x.
+  const double a = 0.3, b = 0.2, t = 1e-3;
+  const auto floor = ConvexPolyhedron::box(Vec3(-1, -1, -1), Vec3(1, 1, 0));
+  const auto block = ConvexPolyhedron::box(Vec3(-a, -b, -t), Vec3(a, b, 1));
+  OverlapMoments m;
+  const Overlap o = intersect(floor, block, m);
+  const double area = 4 * a * b, volume = area * t;
+  REQUIRE(o.volume == Approx(volume).epsilon(1e-12));
+  Mat3 g = Mat3::Zero(), h = Mat3::Zero();
+  g(2, 2) = volume / 2;
+  h(0, 1) = -area * a * a / 3;
+  h(1, 0) = area * b * b / 3;
+  INFO("G_A\n" << m.translation << "\nH_A\n" << m.rotation);
+  CHECK((m.translation - g).norm() < 1e-12 * volume);
+  CHECK((m.rotation - h).norm() < 1e-12 * area * a * a);
+  // Swapped, the sums are over the block's faces: V I - G and -H.
+  OverlapMoments swapped;
+  intersect(block, floor, swapped);
+  CHECK((swapped.translation - (volume * Mat3::Identity() - g)).norm() < 1e-12 * volume);
+  CHECK((swapped.rotation + h).norm() < 1e-12 * area * a * a);
+}
+
+namespace {
+
+// The overlap of a and b (with the cut, if any) when B is turned by R about
+// c and then moved by t, its cut (if B's) moving with it.
+Overlap overlap_with_b_moved(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane* cut, bool cut_a,
+                             const Mat3& R, const Vec3& c, const Vec3& t) {
+  const ConvexPolyhedron moved = b.transformed(R, c - R * c + t);
+  if (!cut) return intersect(a, moved);
+  Plane p = *cut;
+  if (!cut_a) {
+    p.normal = R * cut->normal;
+    p.offset = cut->offset - cut->normal.dot(c) + p.normal.dot(c) + p.normal.dot(t);
+  }
+  return intersect_cut(a, moved, p, cut_a);
+}
+
+}  // namespace
+
+TEST_CASE("overlap moments give the centroid's gradient in B's motion", "[geometry][intersect]") {
+  // dx_c = [(V I - G_A) d - H_A theta] / V for B moved by d and turned by
+  // theta about the centroid, against central differences; with a cut on
+  // either body (B's moves with it), and the cut pass (which sums B's faces
+  // when A is cut) against the clipped body's intersection.
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int k = 0; k < 400 && checked < 60; ++k) {
+    const auto a = test::random_prism(rng, Vec3::Zero(), 0.05);
+    const auto b = test::random_prism(rng, Vec3(0.5, 0.0, 0.0), 0.2);
+    OverlapMoments m;
+    const Overlap full = intersect(a, b, m);
+    if (full.volume < 1e-4) continue;
+    Plane cut;
+    cut.normal = Vec3(u(rng), u(rng), u(rng)).normalized();
+    cut.offset = cut.normal.dot(full.centroid) + 0.05 * u(rng);
+    const int kind = checked % 3;  // no cut, A cut, B cut
+    const bool cut_a = kind == 1;
+    const Plane* c = kind ? &cut : nullptr;
+    Overlap o = full;
+    if (kind) {
+      UncutOverlap uncut;
+      o = intersect_cut(a, b, cut, cut_a, bounding_sphere(a), bounding_sphere(b), uncut, &m);
+      if (o.volume < 1e-5) continue;
+      OverlapMoments clipped;
+      const Overlap same = cut_a ? intersect(clip(a, cut), b, clipped) : intersect(a, clip(b, cut), clipped);
+      REQUIRE(same.volume == Approx(o.volume).epsilon(1e-10));
+      CHECK((clipped.translation - m.translation).norm() < 1e-10 * o.volume);
+      CHECK((clipped.rotation - m.rotation).norm() < 1e-10 * o.volume);
+    }
+    const double step = 1e-5;
+    Mat3 by_translation, by_turn;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 e = step * Vec3::Unit(i);
+      const Mat3 I = Mat3::Identity();
+      const Mat3 turn_plus = Eigen::AngleAxisd(step, Vec3::Unit(i)).toRotationMatrix();
+      const Mat3 turn_minus = Eigen::AngleAxisd(-step, Vec3::Unit(i)).toRotationMatrix();
+      by_translation.col(i) = (overlap_with_b_moved(a, b, c, cut_a, I, o.centroid, e).centroid -
+                               overlap_with_b_moved(a, b, c, cut_a, I, o.centroid, -e).centroid) / (2 * step);
+      by_turn.col(i) = (overlap_with_b_moved(a, b, c, cut_a, turn_plus, o.centroid, Vec3::Zero()).centroid -
+                        overlap_with_b_moved(a, b, c, cut_a, turn_minus, o.centroid, Vec3::Zero()).centroid) /
+                       (2 * step);
+    }
+    const Mat3 translation = (o.volume * Mat3::Identity() - m.translation) / o.volume;
+    const Mat3 turn = -m.rotation / o.volume;
+    INFO("pair " << k << " kind " << kind << "\n(V I - G)/V\n" << translation << "\ndifferences\n" << by_translation
+                 << "\n-H/V\n" << turn << "\ndifferences\n" << by_turn);
+    // (dimensionless, and metres per radian with bodies of about 1 m)
+    CHECK((translation - by_translation).norm() < 1e-6 * (1.0 + translation.norm()));
+    CHECK((turn - by_turn).norm() < 1e-6 * (1.0 + turn.norm()));
+    ++checked;
+  }
+  CHECK(checked == 60);
+}
+
 TEST_CASE("intersection is deterministic to the bit", "[geometry][intersect]") {
   std::mt19937_64 rng(5);
   for (int k = 0; k < 100; ++k) {

@@ -24,7 +24,7 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   // A field added to these structs must be added to checkpoint.cpp (and here).
   CHECK(sizeof(EnergyLedger) == 15 * sizeof(double));
   CHECK(sizeof(ContactPair) == 112);
-  CHECK(sizeof(ContactReference) == 192);
+  CHECK(sizeof(ContactReference) == 320);
   CHECK(sizeof(State) == 8 + 8 + 13 * sizeof(std::vector<int>) + 8 + 8 + sizeof(EnergyLedger));
 
   const Model m = test::tiny_model();
@@ -37,7 +37,8 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
   ContactReference reference;  // (a second checkpoint below)
   reference.steps_since_exact = 2;
   reference.volume = 1e-6 / 3.0;
-  reference.area = 1e-3 / 7.0;
+  reference.translation_moment << 1e-6 / 3, 2e-6 / 7, 0, -1e-7 / 9, 1e-6 / 11, 3e-6 / 13, 0, 1e-8 / 3, 1e-6 / 17;
+  reference.rotation_moment << 1e-8 / 3, -2e-8 / 7, 1e-9 / 3, 1e-9 / 7, 0, -1e-8 / 11, 5e-9 / 13, 1e-8 / 19, 0;
   reference.area_vector = Vec3(1.0 / 3, -2.0 / 7, 1e-3 / 9);
   reference.area_moment = Vec3(-1e-4 / 3, 1e-5 / 7, 1e-6 / 11);
   reference.point_a = Vec3(0.1 / 3, 0.2 / 3, -0.1 / 7);
@@ -107,13 +108,15 @@ TEST_CASE("checkpoint: full-precision round trip of every State field", "[io][ch
     REQUIRE(read.contact_references.size() == 1);
     const ContactReference &x = read.contact_references[0], &y = reference;
     CHECK(x.steps_since_exact == 2);
-    CHECK((same_bits(x.volume, y.volume) && same_bits(x.area, y.area)));
+    CHECK(same_bits(x.volume, y.volume));
     CHECK(same_vec(x.area_vector, y.area_vector));
     CHECK(same_vec(x.area_moment, y.area_moment));
     CHECK(same_vec(x.point_a, y.point_a));
     CHECK(same_vec(x.point_b, y.point_b));
     CHECK(same_bits(x.orientation_a.coeffs(), y.orientation_a.coeffs()));
     CHECK(same_bits(x.orientation_b.coeffs(), y.orientation_b.coeffs()));
+    CHECK(same_bits(x.translation_moment, y.translation_moment));
+    CHECK(same_bits(x.rotation_moment, y.rotation_moment));
     // References that are not one per pair are refused.
     kept.contact_references.push_back(reference);
     write_checkpoint(path + ".ref", kept, info);
