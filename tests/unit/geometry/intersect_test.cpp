@@ -171,19 +171,26 @@ TEST_CASE("area vector is minus the gradient of the volume in B's translation", 
 
 namespace {
 
+// The overlap of a and b (with the cut, if any) when B is turned by R about
+// c and then moved by t, its cut (if B's) moving with it.
+Overlap overlap_with_b_moved(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane* cut, bool cut_a,
+                             const Mat3& R, const Vec3& c, const Vec3& t) {
+  const ConvexPolyhedron moved = b.transformed(R, c - R * c + t);
+  if (!cut) return intersect(a, moved);
+  Plane p = *cut;
+  if (!cut_a) {
+    p.normal = R * cut->normal;
+    p.offset = cut->offset - cut->normal.dot(c) + p.normal.dot(c) + p.normal.dot(t);
+  }
+  return intersect_cut(a, moved, p, cut_a);
+}
+
 // The volume of a x b (with the cut, if any) when B turns by angle about
 // the unit axis through c, its cut (if B's) turning with it.
 double volume_with_b_turned(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane* cut, bool cut_a,
                             const Vec3& c, const Vec3& axis, double angle) {
-  const Mat3 R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-  const ConvexPolyhedron turned = b.transformed(R, c - R * c);
-  if (!cut) return intersect(a, turned).volume;
-  Plane moved = *cut;
-  if (!cut_a) {
-    moved.normal = R * cut->normal;
-    moved.offset = cut->offset - cut->normal.dot(c) + moved.normal.dot(c);
-  }
-  return intersect_cut(a, turned, moved, cut_a).volume;
+  return overlap_with_b_moved(a, b, cut, cut_a, Eigen::AngleAxisd(angle, axis).toRotationMatrix(), c, Vec3::Zero())
+      .volume;
 }
 
 }  // namespace
@@ -249,24 +256,6 @@ TEST_CASE("overlap moments of a flat layer under a box in closed form", "[geomet
   CHECK((swapped.translation - (volume * Mat3::Identity() - g)).norm() < 1e-12 * volume);
   CHECK((swapped.rotation + h).norm() < 1e-12 * area * a * a);
 }
-
-namespace {
-
-// The overlap of a and b (with the cut, if any) when B is turned by R about
-// c and then moved by t, its cut (if B's) moving with it.
-Overlap overlap_with_b_moved(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Plane* cut, bool cut_a,
-                             const Mat3& R, const Vec3& c, const Vec3& t) {
-  const ConvexPolyhedron moved = b.transformed(R, c - R * c + t);
-  if (!cut) return intersect(a, moved);
-  Plane p = *cut;
-  if (!cut_a) {
-    p.normal = R * cut->normal;
-    p.offset = cut->offset - cut->normal.dot(c) + p.normal.dot(c) + p.normal.dot(t);
-  }
-  return intersect_cut(a, moved, p, cut_a);
-}
-
-}  // namespace
 
 TEST_CASE("overlap moments give the centroid's gradient in B's motion", "[geometry][intersect]") {
   // dx_c = [(V I - G_A) d - H_A theta] / V for B moved by d and turned by
