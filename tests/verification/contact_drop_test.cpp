@@ -90,7 +90,8 @@ void check_same_bits(const Model& m, const State& x, const State& y) {
   for (std::size_t k = 0; k < x.contact_references.size(); ++k) {
     const ContactReference &p = x.contact_references[k], &q = y.contact_references[k];
     same_references = same_references && p.steps_since_exact == q.steps_since_exact &&
-                      same_num(p.volume, q.volume) && same_vec(p.area_moment, q.area_moment);
+                      same_num(p.volume, q.volume) && same_vec(p.area_moment, q.area_moment) &&
+                      std::memcmp(p.rotation_moment.data(), q.rotation_moment.data(), 9 * sizeof(double)) == 0;
   }
   CHECK(same_references);
   CHECK(same_num(x.energy.contact_plastic, y.energy.contact_plastic));
