@@ -78,7 +78,8 @@ struct Accumulator {
   Vec3 area_vector_b = Vec3::Zero();  // (A cut by a half-space: S_A = -S_B, see intersect_cut)
   Vec3 area_moment_b = Vec3::Zero();
   // The summed side's (A's, or B's with sum_b) OverlapMoments about o,
-  // only when moments is set.
+  // only when moments is set (the entry points zero *moments, finish sets
+  // it for a non-empty overlap).
   OverlapMoments* moments = nullptr;
   Mat3 translation = Mat3::Zero();
   Mat3 rotation = Mat3::Zero();
@@ -177,7 +178,6 @@ OverlapMoments moments_about_centroid(const Accumulator& acc, const Vec3& e, dou
 
 Overlap finish(const Accumulator& acc) {
   Overlap r;
-  if (acc.moments) *acc.moments = OverlapMoments{};
   if (!(acc.sums.volume > 0.0) || !std::isfinite(acc.sums.volume)) return r;
   r.volume = acc.sums.volume;
   r.centroid = acc.o + acc.sums.moment / acc.sums.volume;
@@ -465,7 +465,6 @@ Overlap intersect_small(const ConvexPolyhedron& a, const ConvexPolyhedron& b, do
   auto empty_cut = [&]() {
     if (cut && uncut)
       *uncut = uncut_overlap(ma, a.vertices.size(), nfb, mb, b.vertices.size(), nfa, detail::kInsideFactor * eps);
-    if (moments) *moments = OverlapMoments{};
     return Overlap{};
   };
   if (separated(ma, a.vertices.size()) || separated(mb, b.vertices.size())) return empty_cut();
